@@ -1,0 +1,104 @@
+"""The ``meca-conformance`` command line (interfaces.md, "CLI").
+
+Each sub-command is implemented by the part that owns it and imported lazily, so that ``spec lint``
+does not pay for the emulator or the engine. Usage errors exit 2 with one line on stderr.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+EXIT_OK = 0
+EXIT_DEVIATIONS = 1
+EXIT_USAGE = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports a usage error in one line and exits 2 (interfaces.md, exit codes)."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        sys.stderr.write(f"meca-conformance: error: {message}\n")
+        raise SystemExit(EXIT_USAGE)
+
+
+def _port(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a port number: {text!r}") from None
+    if not 0 <= value <= 65535:
+        raise argparse.ArgumentTypeError(f"port out of range 0-65535: {value}")
+    return value
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="meca-conformance", description=__doc__.splitlines()[0] if __doc__ else None)
+    parser.add_argument("--version", action="store_true", help="print the version and exit")
+    sub = parser.add_subparsers(dest="command", parser_class=_Parser)
+
+    run = sub.add_parser("run", help="run the conformance suite against an endpoint (default: bundled emulator)")
+    run.add_argument("--target", metavar="HOST", help="robot or emulator address (default: bundled emulator)")
+    run.add_argument("--control-port", type=_port, default=10000, metavar="N")
+    run.add_argument("--monitor-port", type=_port, default=10001, metavar="N")
+    run.add_argument("--stimulus-port", type=_port, default=None, metavar="N")
+    run.add_argument("--report-dir", type=Path, default=Path("conformance-report"), metavar="DIR")
+    run.add_argument("--profile", choices=["quick", "standard", "thorough"], default="standard")
+    run.add_argument("--seed", type=int, default=0, metavar="N")
+    run.add_argument("--allow-motion", action="store_true", help="allow motion commands on a real target")
+    run.add_argument("--baseline", type=Path, default=None, metavar="FILE")
+    run.add_argument("--select", default=None, metavar="EXPR", help="only cases whose id matches EXPR")
+    run.add_argument("--list", action="store_true", help="list the cases and exit")
+    run.add_argument("--dry-run", action="store_true", help="print every command the run would send")
+    run.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
+
+    emulate = sub.add_parser("emulate", help="serve the reference MCS500 emulator")
+    emulate.add_argument("--host", default="127.0.0.1")
+    emulate.add_argument("--control-port", type=_port, default=10000, metavar="N")
+    emulate.add_argument("--monitor-port", type=_port, default=10001, metavar="N")
+    emulate.add_argument("--stimulus-port", type=_port, default=10090, metavar="N")
+    emulate.add_argument("--firmware", default=None, metavar="X.Y.Z")
+    emulate.add_argument("--state-dir", type=Path, default=None, metavar="DIR")
+    emulate.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
+
+    spec = sub.add_parser("spec", help="lint the YAML specs or print their coverage")
+    spec_sub = spec.add_subparsers(dest="spec_command", parser_class=_Parser)
+    for name, text in (("lint", "validate specs/ (schemas and cross-checks)"), ("coverage", "counts")):
+        p = spec_sub.add_parser(name, help=text)
+        p.add_argument("--specs", type=Path, default=None, metavar="DIR", help="spec directory")
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.version:
+        from conformance import __version__
+
+        print(f"meca-conformance {__version__}")
+        return EXIT_OK
+    try:
+        if args.command == "spec":
+            from conformance import spec as spec_module
+
+            specs_dir = args.specs if args.specs is not None else spec_module.default_specs_dir()
+            if args.spec_command == "lint":
+                return spec_module.lint_main(specs_dir)
+            if args.spec_command == "coverage":
+                return spec_module.coverage_main(specs_dir)
+            parser.error("spec needs a sub-command: lint or coverage")
+        if args.command == "emulate":
+            from conformance import emulator
+
+            return emulator.emulate_main(args)
+        if args.command == "run":
+            from conformance import engine
+
+            return engine.run_main(args)
+    except KeyboardInterrupt:
+        sys.stderr.write("meca-conformance: interrupted\n")
+        return EXIT_USAGE
+    parser.print_usage(sys.stderr)
+    return EXIT_USAGE
