@@ -39,7 +39,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="store_true", help="print the version and exit")
     sub = parser.add_subparsers(dest="command", parser_class=_Parser)
 
-    run = sub.add_parser("run", help="run the conformance suite against an endpoint (default: bundled emulator)")
+    run = sub.add_parser(
+        "run", help="run the conformance suite against an endpoint (default: bundled emulator)"
+    )
     run.add_argument("--target", metavar="HOST", help="robot or emulator address (default: bundled emulator)")
     run.add_argument("--control-port", type=_port, default=10000, metavar="N")
     run.add_argument("--monitor-port", type=_port, default=10001, metavar="N")

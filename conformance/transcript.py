@@ -1,4 +1,4 @@
-"""Every byte exchanged with an endpoint, with port, direction and time (the record a failure replays from)."""
+"""Every byte exchanged with an endpoint: port, direction and time (what a failure replays from)."""
 
 from __future__ import annotations
 
