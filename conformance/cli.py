@@ -7,6 +7,7 @@ does not pay for the emulator or the engine. Usage errors exit 2 with one line o
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -83,14 +84,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_OK
     try:
         if args.command == "spec":
+            if args.spec_command is None:
+                parser.error("spec needs a sub-command: lint or coverage")
             from conformance import spec as spec_module
 
             specs_dir = args.specs if args.specs is not None else spec_module.default_specs_dir()
             if args.spec_command == "lint":
                 return spec_module.lint_main(specs_dir)
-            if args.spec_command == "coverage":
-                return spec_module.coverage_main(specs_dir)
-            parser.error("spec needs a sub-command: lint or coverage")
+            return spec_module.coverage_main(specs_dir)
         if args.command == "emulate":
             from conformance import emulator
 
@@ -101,6 +102,11 @@ def main(argv: Sequence[str] | None = None) -> int:
             return engine.run_main(args)
     except KeyboardInterrupt:
         sys.stderr.write("meca-conformance: interrupted\n")
+        return EXIT_USAGE
+    except Exception as error:  # noqa: BLE001 - the last line of defence: one line, exit 2
+        if os.environ.get("MECA_CONFORMANCE_DEBUG"):
+            raise
+        sys.stderr.write(f"meca-conformance: internal error: {type(error).__name__}: {error}\n")
         return EXIT_USAGE
     parser.print_usage(sys.stderr)
     return EXIT_USAGE
