@@ -103,7 +103,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         sys.stderr.write("meca-conformance: interrupted\n")
         return EXIT_USAGE
-    except Exception as error:  # noqa: BLE001 - the last line of defence: one line, exit 2
+    except Exception as error:  # the last line of defence: one line, exit 2
         if os.environ.get("MECA_CONFORMANCE_DEBUG"):
             raise
         sys.stderr.write(f"meca-conformance: internal error: {type(error).__name__}: {error}\n")
