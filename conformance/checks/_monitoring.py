@@ -1,0 +1,338 @@
+"""Checks on the monitoring stream: period, periodic set, end-of-cycle marker, timestamps (facts §6)."""
+
+from __future__ import annotations
+
+from collections.abc import Collection, Mapping, Sequence
+from typing import TYPE_CHECKING
+
+from conformance.checks._findings import Deviation, Finding, Note
+from conformance.checks._registry import check
+from conformance.checks._values import timestamp_of, values_of
+from conformance.protocol import RobotMessage
+from conformance.transcript import TranscriptEntry
+
+if TYPE_CHECKING:
+    from conformance.spec import CodeSpec
+
+END_OF_CYCLE = 2230  # Table 3: "[2230][t] End of cycle indication (all data for current cycle has been sent)"
+REALTIME_SET_REPLY = 2117  # Table 2: "[2117][n1, n2, …]" enabled real-time codes
+
+
+def periodic_codes(codes: Mapping[int, CodeSpec]) -> frozenset[int]:
+    """Codes Table 3 ticks in the prd column (sent every monitoring interval when enabled)."""
+    return frozenset(code for code, spec in codes.items() if spec.prd and code != END_OF_CYCLE)
+
+
+def split_cycles(messages: Sequence[RobotMessage]) -> list[list[RobotMessage]]:
+    """Complete monitoring cycles: the messages after one [2230] up to and including the next one.
+
+    What precedes the first [2230] may be the tail of a cycle that began before the collection, and what
+    follows the last one is unfinished; both are left out.
+    """
+    cycles: list[list[RobotMessage]] = []
+    current: list[RobotMessage] | None = None
+    for message in messages:
+        if message.code == END_OF_CYCLE:
+            if current is not None:
+                current.append(message)
+                cycles.append(current)
+            current = []
+        elif current is not None:
+            current.append(message)
+    return cycles
+
+
+def cycle_timestamps(messages: Sequence[RobotMessage]) -> list[int]:
+    """The µs timestamps of the [2230] end-of-cycle messages, in arrival order."""
+    stamps: list[int] = []
+    for message in messages:
+        if message.code == END_OF_CYCLE:
+            values = values_of(message)
+            if values and values[0].isdigit():
+                stamps.append(int(values[0]))
+    return stamps
+
+
+@check
+def monitoring_period_conformance(
+    cycle_stamps_us: Sequence[int],
+    interval_s: float,
+    requirement: str,
+    section: str,
+    tolerance: float = 0.25,
+    arrival_times: Sequence[float] = (),
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """The mean period between end-of-cycle timestamps is the monitoring interval, within a tolerance.
+
+    §3.2.3: periodic messages are sent "every 15 ms or as defined by the SetMonitoringInterval command".
+    The mean over N cycles of the robot's own µs timestamps is compared; when arrival times are given,
+    their mean period must agree too (with twice the tolerance: the network adds jitter).
+    """
+    if len(cycle_stamps_us) < 3:
+        return [
+            Deviation(
+                requirement,
+                section,
+                f"periodic cycles every {interval_s} s",
+                f"{len(cycle_stamps_us)} end-of-cycle message(s)",
+                "too few monitoring cycles arrived to measure the period",
+                transcript,
+            )
+        ]
+    findings: list[Finding] = []
+    spans = len(cycle_stamps_us) - 1
+    mean = (cycle_stamps_us[-1] - cycle_stamps_us[0]) / spans / 1e6
+    slack = tolerance * interval_s + 0.0002
+    if abs(mean - interval_s) > slack:
+        findings.append(
+            Deviation(
+                requirement,
+                section,
+                f"mean period {interval_s * 1000:.3f} ms ± {slack * 1000:.3f} ms",
+                f"mean period {mean * 1000:.3f} ms over {spans} cycles (robot timestamps)",
+                "the monitoring period differs from the monitoring interval",
+                transcript,
+            )
+        )
+    if len(arrival_times) >= 3:
+        arrival_mean = (arrival_times[-1] - arrival_times[0]) / (len(arrival_times) - 1)
+        if abs(arrival_mean - interval_s) > 2 * slack:
+            findings.append(
+                Deviation(
+                    requirement,
+                    section,
+                    f"cycles arriving every {interval_s * 1000:.3f} ms ± {2 * slack * 1000:.3f} ms",
+                    f"mean arrival period {arrival_mean * 1000:.3f} ms over {len(arrival_times) - 1} cycles",
+                    "the monitoring cycles do not arrive at the monitoring interval",
+                    transcript,
+                )
+            )
+    return findings
+
+
+@check
+def periodic_set_conformance(
+    messages: Sequence[RobotMessage],
+    expected: Collection[int],
+    codes: Mapping[int, CodeSpec],
+    requirement: str,
+    section: str,
+    open_codes: Collection[int] = (),
+    skip_cycles: int = 0,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """Every monitoring cycle carries exactly the enabled periodic codes: each expected one, no other.
+
+    §3.1.2: by default "joint and Cartesian positions"; Table 3 prd/opt columns; RC › SetRealTimeMonitoring:
+    the set is replaced, not extended, by each call. Codes whose default membership the sources disagree
+    on (``open_codes``, errata I-22) are reported as notes either way.
+    """
+    cycles = split_cycles(messages)[skip_cycles:]
+    if not cycles:
+        return [
+            Deviation(
+                requirement,
+                section,
+                f"monitoring cycles with {sorted(expected)} closed by [2230]",
+                f"{len(messages)} message(s), no complete cycle",
+                "no complete monitoring cycle was received",
+                transcript,
+            )
+        ]
+    periodic = periodic_codes(codes)
+    wanted = set(expected)
+    opened = set(open_codes)
+    missing: dict[int, int] = {}
+    extra: dict[int, int] = {}
+    opened_seen: dict[int, int] = {code: 0 for code in opened}
+    for cycle in cycles:
+        present = {m.code for m in cycle}
+        for code in wanted - present - opened:
+            missing[code] = missing.get(code, 0) + 1
+        for code in (present & periodic) - wanted - opened:
+            extra[code] = extra.get(code, 0) + 1
+        for code in opened & present:
+            opened_seen[code] += 1
+    total = len(cycles)
+    findings: list[Finding] = []
+    for code, count in sorted(missing.items()):
+        findings.append(
+            Deviation(
+                requirement,
+                section,
+                f"[{code}] in every cycle",
+                f"[{code}] missing from {count} of {total} cycle(s)",
+                f"the periodic message [{code}] is missing from the monitoring cycles",
+                transcript,
+            )
+        )
+    for code, count in sorted(extra.items()):
+        findings.append(
+            Deviation(
+                requirement,
+                section,
+                f"only {sorted(wanted)} periodically",
+                f"[{code}] in {count} of {total} cycle(s)",
+                f"the periodic message [{code}] is sent although it is not enabled",
+                transcript,
+            )
+        )
+    for code, count in sorted(opened_seen.items()):
+        findings.append(
+            Note(
+                requirement,
+                section,
+                f"[{code}] in {count} of {total} cycle(s)",
+                f"the sources disagree whether [{code}] is periodic by default (errata)",
+            )
+        )
+    return findings
+
+
+@check
+def end_of_cycle_last(
+    messages: Sequence[RobotMessage],
+    codes: Mapping[int, CodeSpec],
+    requirement: str,
+    section: str,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """[2230] closes each monitoring cycle: no data of a cycle comes after its [2230], none repeats before.
+
+    Table 3: "[2230][t] End of cycle indication (all data for current cycle has been sent)". A periodic
+    message stamped at or before the last [2230]'s time arrived after its cycle was closed; a periodic code
+    seen twice without a [2230] between means a cycle was never closed.
+    """
+    periodic = periodic_codes(codes)
+    closed_at: int | None = None
+    since_close: set[int] = set()
+    late: list[str] = []
+    unclosed: list[str] = []
+    saw_end = False
+    saw_periodic = False
+    for message in messages:
+        if message.code == END_OF_CYCLE:
+            saw_end = True
+            values = values_of(message)
+            closed_at = int(values[0]) if values and values[0].isdigit() else closed_at
+            since_close = set()
+            continue
+        if message.code not in periodic:
+            continue
+        saw_periodic = True
+        stamp = timestamp_of(message, codes.get(message.code))
+        if closed_at is not None and stamp is not None and stamp <= closed_at:
+            late.append(f"{message} after [2230][{closed_at}]")
+        if message.code in since_close:
+            unclosed.append(f"[{message.code}] twice without [2230] between")
+        since_close.add(message.code)
+    findings: list[Finding] = []
+    if saw_periodic and not saw_end:
+        findings.append(
+            Deviation(
+                requirement,
+                section,
+                "every cycle closed by [2230][t]",
+                "periodic data but no [2230]",
+                "the monitoring stream has no end-of-cycle message",
+                transcript,
+            )
+        )
+    if late:
+        findings.append(
+            Deviation(
+                requirement,
+                section,
+                "[2230] is the last message of its cycle",
+                f"{len(late)} message(s) of a closed cycle, first: {late[0]}",
+                "data of a monitoring cycle arrived after the cycle's [2230]",
+                transcript,
+            )
+        )
+    if unclosed:
+        findings.append(
+            Deviation(
+                requirement,
+                section,
+                "one [2230] after each cycle's data",
+                f"{len(unclosed)} time(s): {unclosed[0]}",
+                "a monitoring cycle was not closed by [2230]",
+                transcript,
+            )
+        )
+    return findings
+
+
+@check
+def timestamps_monotonic(
+    messages: Sequence[RobotMessage],
+    codes: Mapping[int, CodeSpec],
+    requirement: str,
+    section: str,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """Timestamps never go back: per code they do not decrease, and [2230] timestamps strictly increase.
+
+    RC › SetRtc: the µs timestamps come from "an internal monotonic timer that cannot be reset"; each
+    [2230][t] stamps a new cycle.
+    """
+    last: dict[int, int] = {}
+    backwards: list[str] = []
+    for message in messages:
+        spec = codes.get(message.code)
+        if message.code == END_OF_CYCLE:
+            values = values_of(message)
+            stamp = int(values[0]) if values and values[0].isdigit() else None
+            strict = True
+        else:
+            stamp = timestamp_of(message, spec)
+            strict = False
+        if stamp is None:
+            continue
+        previous = last.get(message.code)
+        if previous is not None and (stamp < previous or (strict and stamp == previous)):
+            backwards.append(f"[{message.code}] {previous} then {stamp}")
+        last[message.code] = stamp
+    if not backwards:
+        return []
+    return [
+        Deviation(
+            requirement,
+            section,
+            "monotonic µs timestamps (strictly increasing for [2230])",
+            f"{len(backwards)} step(s) back, first: {backwards[0]}",
+            "monitoring timestamps went backwards",
+            transcript,
+        )
+    ]
+
+
+@check
+def enabled_set_reported(
+    reply: RobotMessage | None,
+    expected: Collection[int],
+    requirement: str,
+    section: str,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """SetRealTimeMonitoring / GetRealTimeMonitoring answer [2117] listing exactly the enabled codes.
+
+    RC › SetRealTimeMonitoring (p. 209): the reply "[2117][n1, n2 …]" is the list of enabled codes; the
+    call replaces the set (not cumulative).
+    """
+    wanted = sorted(set(expected))
+    if reply is not None and reply.code == REALTIME_SET_REPLY:
+        listed = values_of(reply)
+        if all(value.isdigit() for value in listed) and sorted({int(v) for v in listed}) == wanted:
+            return []
+    return [
+        Deviation(
+            requirement,
+            section,
+            f"[2117][{','.join(str(code) for code in wanted)}]",
+            str(reply) if reply is not None else "no reply",
+            "the enabled real-time set reported is not the one requested",
+            transcript,
+        )
+    ]

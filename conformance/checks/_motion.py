@@ -1,0 +1,190 @@
+"""Checks on motion feedback: checkpoints, end of block / end of movement, reached positions."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from conformance.checks._findings import Deviation, Finding
+from conformance.checks._registry import check
+from conformance.checks._values import first_int, floats_of
+from conformance.protocol import RobotMessage
+from conformance.transcript import TranscriptEntry
+
+CHECKPOINT_REACHED = 3030  # Table 2: "[3030][n] Checkpoint n was reached."
+CHECKPOINT_DISCARDED = 3040  # Table 2: "[3040][n] Checkpoint n is discarded before reaching it …"
+END_OF_BLOCK = (
+    3012  # Table 2: "[3012][End of block.] No motion command in queue and robot joints do not move."
+)
+END_OF_MOVEMENT = 3004  # Table 2: "[3004][End of movement.] The robot has stopped moving."
+
+
+@check
+def checkpoint_reported(
+    checkpoints: Sequence[int],
+    messages: Sequence[RobotMessage],
+    cleared: bool,
+    reached_requirement: tuple[str, str] = ("CODE-3030", "3.2.2"),
+    discarded_requirement: tuple[str, str] = ("CODE-3040", "3.2.2"),
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """Each checkpoint set is reported once: [3030][n] when reached, in order, or [3040][n] when discarded.
+
+    MC › SetCheckpoint (p. 151): [3030][n] when the queue reaches it; [3040][n] when it is discarded
+    (motion cleared, deactivation, error, safety stop). Without ``cleared`` every checkpoint must be
+    reached; after ClearMotion each one is either reached or discarded, exactly once.
+    """
+    reached = [first_int(m) for m in messages if m.code == CHECKPOINT_REACHED]
+    discarded = [first_int(m) for m in messages if m.code == CHECKPOINT_DISCARDED]
+    findings: list[Finding] = []
+    if not cleared:
+        if [n for n in reached if n in checkpoints] != list(checkpoints):
+            findings.append(
+                Deviation(
+                    *reached_requirement,
+                    " ".join(f"[3030][{n}]" for n in checkpoints),
+                    " ".join(f"[3030][{n}]" for n in reached) or "no [3030]",
+                    "checkpoints were not all reported as reached, in order",
+                    transcript,
+                )
+            )
+        stray = [n for n in discarded if n in checkpoints]
+        if stray:
+            findings.append(
+                Deviation(
+                    *discarded_requirement,
+                    "no [3040] when no motion was cleared",
+                    " ".join(f"[3040][{n}]" for n in stray),
+                    "checkpoints were discarded although the motion completed",
+                    transcript,
+                )
+            )
+        return findings
+    unaccounted = [n for n in checkpoints if reached.count(n) + discarded.count(n) == 0]
+    twice = [n for n in checkpoints if reached.count(n) + discarded.count(n) > 1]
+    if unaccounted:
+        findings.append(
+            Deviation(
+                *discarded_requirement,
+                " ".join(f"[3030][{n}] or [3040][{n}]" for n in unaccounted),
+                f"reached {reached or 'none'}, discarded {discarded or 'none'}",
+                "pending checkpoints were neither reached nor discarded when the motion was cleared",
+                transcript,
+            )
+        )
+    if twice:
+        findings.append(
+            Deviation(
+                *discarded_requirement,
+                "each checkpoint reported exactly once",
+                f"reported more than once: {twice}",
+                "a checkpoint was reported both reached and discarded, or twice",
+                transcript,
+            )
+        )
+    return findings
+
+
+@check
+def eob_eom_conformance(
+    messages: Sequence[RobotMessage],
+    eob_enabled: bool,
+    eom_enabled: bool,
+    eob_requirement: tuple[str, str] = ("CODE-3012", "3.2.2"),
+    eom_requirement: tuple[str, str] = ("CODE-3004", "3.2.2"),
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """After a block of motion ends, [3012] comes once if EOB is on, [3004] at least once if EOM is on.
+
+    RC › SetEob (p. 205), SetEom (p. 206): enabled, the robot sends [3012] when the queue is empty and the
+    joints stop, and [3004] when the robot stops moving; disabled, neither is sent. ``messages`` covers
+    one block of motion, from its first command until the robot is idle again.
+    """
+    findings: list[Finding] = []
+    eob = sum(1 for m in messages if m.code == END_OF_BLOCK)
+    eom = sum(1 for m in messages if m.code == END_OF_MOVEMENT)
+    if eob_enabled and eob != 1:
+        findings.append(
+            Deviation(
+                *eob_requirement,
+                "one [3012][End of block.] when the block ends (EOB enabled)",
+                f"{eob} [3012]",
+                "end of block was not reported exactly once",
+                transcript,
+            )
+        )
+    if not eob_enabled and eob:
+        findings.append(
+            Deviation(
+                *eob_requirement,
+                "no [3012] (EOB disabled)",
+                f"{eob} [3012]",
+                "end of block was reported although disabled",
+                transcript,
+            )
+        )
+    if eom_enabled and eom == 0:
+        findings.append(
+            Deviation(
+                *eom_requirement,
+                "[3004][End of movement.] when the robot stops (EOM enabled)",
+                "no [3004]",
+                "end of movement was not reported",
+                transcript,
+            )
+        )
+    if not eom_enabled and eom:
+        findings.append(
+            Deviation(
+                *eom_requirement,
+                "no [3004] (EOM disabled)",
+                f"{eom} [3004]",
+                "end of movement was reported although disabled",
+                transcript,
+            )
+        )
+    return findings
+
+
+@check
+def position_reached(
+    reported: RobotMessage | None,
+    target: Sequence[float],
+    tolerance: float,
+    requirement: str,
+    section: str,
+    skip_timestamp: bool = True,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """After a move completes, the reported joint set or pose equals the target within a tolerance.
+
+    MC › MoveJoints / MovePose: the robot moves to the given joint set or pose; GetRtTargetJointPos
+    [2200][t, θ1, θ2, d3, θ4] and GetRtTargetCartPos [2201][t, x, y, z, γ] report where it is.
+    """
+    numbers = floats_of(reported) if reported is not None else None
+    if numbers is not None and skip_timestamp:
+        numbers = numbers[1:]
+    wanted = ", ".join(f"{v:g}" for v in target)
+    if numbers is None or len(numbers) != len(target):
+        return [
+            Deviation(
+                requirement,
+                section,
+                f"position ({wanted})",
+                str(reported) if reported is not None else "no position reported",
+                "the reached position could not be read",
+                transcript,
+            )
+        ]
+    errors = [abs(a - b) for a, b in zip(numbers, target, strict=True)]
+    if max(errors) <= tolerance:
+        return []
+    return [
+        Deviation(
+            requirement,
+            section,
+            f"position ({wanted}) ± {tolerance:g}",
+            str(reported),
+            f"the robot did not reach the target (largest error {max(errors):g})",
+            transcript,
+        )
+    ]

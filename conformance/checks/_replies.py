@@ -1,0 +1,558 @@
+"""Checks on the reply a command gets: documented code, refusals with the documented error code."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Collection, Mapping
+from typing import TYPE_CHECKING
+
+from conformance.checks._findings import Deviation, Finding, Note
+from conformance.checks._registry import check
+from conformance.checks._requirements import MAX_LENGTH as MAX_LENGTH_RULE
+from conformance.checks._requirements import SYNTAX_ERROR as SYNTAX_ERROR_RULE
+from conformance.checks._requirements import UNKNOWN_COMMAND as UNKNOWN_COMMAND_RULE
+from conformance.protocol import RobotMessage
+from conformance.transcript import TranscriptEntry
+
+if TYPE_CHECKING:
+    from conformance.spec import CodeSpec, CommandSpec
+
+MCS500 = "mcs500"
+
+# Table 1 codes any command of a kind may get, with the reason (the pages list them only sometimes).
+BUFFER_FULL = 1000  # Table 1: "Maximum number of queued commands reached."
+UNKNOWN_COMMAND = 1001  # Table 1: "Unknown or empty command."
+SYNTAX_ERROR = 1002  # Table 1: "A parenthesis or a comma has been omitted."
+ARGUMENT_ERROR = 1003  # Table 1: "Wrong number of arguments or invalid input (… out of range)."
+NOT_ACTIVATED = 1005  # Table 1: "The robot must be activated …"
+JOINT_OVER_LIMIT = 1007  # Table 1: a joint is, or would go, outside the limits (MoveJoints…)
+IN_ERROR = 1011  # Table 1 and §3.3.1: "The robot is in error."
+DEACTIVATION_NEEDED = 1026  # Table 1: "The robot must be deactivated in order to execute this command."
+SIM_NEEDS_DEACTIVATION = 1027  # Table 1: simulation mode only while deactivated.
+COMMAND_SUCCESSFUL = 2085  # Table 2 and the CC / RC chapter introductions: generic success.
+COMMAND_TOO_LONG = 3003  # Table 1: "Command has reached the maximum length."
+ANOTHER_USER = 3001  # Table 1: "Another user is already connected, closing connection."
+
+# Categories whose chapter introduction says a command returns its own reply or the generic [2085].
+_GENERIC_SUCCESS_CATEGORIES = frozenset({"configuration", "control"})
+
+
+def is_for_mcs500(command: CommandSpec) -> bool:
+    """True when the command exists on the MCS500 (``robots`` lists it, or lists no robot at all)."""
+    robots = tuple(command.robots or ())
+    return not robots or MCS500 in robots
+
+
+def generic_codes(command: CommandSpec) -> dict[int, str]:
+    """Table 1 / Table 2 codes the command may get although its page does not list them, with why."""
+    generic: dict[int, str] = {}
+    requires = set(command.requires or ())
+    if command.execution == "queued":
+        generic[BUFFER_FULL] = "Table 1: the motion queue is full"
+        generic[IN_ERROR] = "Table 1 / §3.3.1: queued commands are refused in error mode"
+    if command.args or command.variadic:
+        generic[ARGUMENT_ERROR] = "Table 1: argument error"
+    if "activated" in requires:
+        generic[NOT_ACTIVATED] = "Table 1: the robot must be activated"
+    if "not-in-error" in requires:
+        generic[IN_ERROR] = "Table 1 / §3.3.1: the robot is in error"
+    if "deactivated" in requires:
+        generic[DEACTIVATION_NEEDED] = "Table 1: the robot must be deactivated"
+    if command.category in _GENERIC_SUCCESS_CATEGORIES or (
+        command.category == "workzone" and command.name.startswith("Set")
+    ):
+        generic[COMMAND_SUCCESSFUL] = "CC / RC chapter introductions: generic [2085] success"
+    return generic
+
+
+def alternate_codes(command: CommandSpec, codes: Mapping[int, CodeSpec]) -> dict[int, str]:
+    """Codes another source gives for the command (a table row naming it as producer), with the source."""
+    documented = set(command.replies or ()) | set(command.errors or ())
+    alternates: dict[int, str] = {}
+    for code, spec in codes.items():
+        if code in documented:
+            continue
+        if command.name in tuple(spec.commands or ()):
+            tables = ", ".join(f"Table {_TABLE_NUMBER.get(t, t)}" for t in spec.tables) or spec.section
+            alternates[code] = f"{spec.id} ({tables})"
+    return alternates
+
+
+_TABLE_NUMBER = {"error": "1", "response": "2", "monitoring": "3"}
+
+
+@check
+def reply_code_documented(
+    command: CommandSpec,
+    reply: RobotMessage,
+    codes: Mapping[int, CodeSpec],
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """The code a command gets is one of its replies or errors, or a generic code that fits it.
+
+    Generic codes: 1003 for commands with arguments, 1005 / 1026 / 1011 for unmet preconditions, 1000
+    and 1011 for queued commands, 2085 for configuration and robot-control commands (their chapter
+    introductions). A code that another source attributes to the command (errata) is a note. A
+    Meca500-only command may get its spec's ``other_robot_replies`` on an MCS500; anything else is a note.
+    """
+    if not is_for_mcs500(command):
+        if reply.code in tuple(command.other_robot_replies or ()):
+            return []
+        return [
+            Note(
+                command.id,
+                command.section,
+                str(reply),
+                f"{command.name} is not an MCS500 command; an MCS500 answered [{reply.code}] "
+                f"(the spec expects one of {sorted(command.other_robot_replies or ()) or 'nothing stated'})",
+            )
+        ]
+    allowed = set(command.replies or ()) | set(command.errors or ()) | set(generic_codes(command))
+    if reply.code in allowed:
+        return []
+    alternates = alternate_codes(command, codes)
+    if reply.code in alternates:
+        return [
+            Note(
+                command.id,
+                command.section,
+                str(reply),
+                f"{command.name} answered [{reply.code}], the code {alternates[reply.code]} gives; the "
+                f"reading chosen is {sorted(command.replies or ())} ({_errata_of(command)})",
+            )
+        ]
+    if reply.code == IN_ERROR:
+        # Errata I-16: §3.3.1 refuses every command in error mode, the pages allow most in any state.
+        return [
+            Note(
+                command.id,
+                command.section,
+                str(reply),
+                f"{command.name} answered [1011] (in error); §3.3.1 and the command pages disagree (I-16)",
+            )
+        ]
+    return [
+        Deviation(
+            command.id,
+            command.section,
+            _expected_codes(command),
+            str(reply),
+            f"{command.name} got [{reply.code}], which is neither one of its documented replies or errors "
+            "nor a generic code that applies to it",
+            transcript,
+        )
+    ]
+
+
+@check
+def invalid_argument_rejected(
+    command: CommandSpec,
+    sent: str,
+    reply: RobotMessage | None,
+    joint_argument: bool = False,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """A command with a wrong number of arguments or an out-of-range value is refused with [1003].
+
+    Table 1: "[1003][Argument error.] Wrong number of arguments or invalid input (e.g., the argument is
+    out of range)". A joint position outside the limits may instead get the command's own [1007] (Table
+    1, MoveJoints page) when ``joint_argument`` is true.
+    """
+    expected = {ARGUMENT_ERROR}
+    if joint_argument and JOINT_OVER_LIMIT in tuple(command.errors or ()):
+        expected.add(JOINT_OVER_LIMIT)
+    return _refused_with(command.id, command.section, sent, reply, expected, "an argument error", transcript)
+
+
+@check
+def unknown_command_rejected(
+    sent: str,
+    reply: RobotMessage | None,
+    requirement: str = UNKNOWN_COMMAND_RULE.id,
+    section: str = UNKNOWN_COMMAND_RULE.section,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """An unknown (or empty) command name is answered with [1001].
+
+    Table 1: "[1001][Empty command or command unrecognized. - Command: '…'] Unknown or empty command."
+    """
+    return _refused_with(
+        requirement, section, sent, reply, {UNKNOWN_COMMAND}, "an unknown command", transcript
+    )
+
+
+@check
+def syntax_error_rejected(
+    sent: str,
+    reply: RobotMessage | None,
+    requirement: str = SYNTAX_ERROR_RULE.id,
+    section: str = SYNTAX_ERROR_RULE.section,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """A command with a missing parenthesis or comma is answered with [1002].
+
+    Table 1: "[1002][Syntax error, symbol missing. - Command: '…'] A parenthesis or a comma has been
+    omitted."
+    """
+    return _refused_with(requirement, section, sent, reply, {SYNTAX_ERROR}, "a syntax error", transcript)
+
+
+@check
+def overlong_command_rejected(
+    sent_length: int,
+    reply: RobotMessage | None,
+    requirement: str = MAX_LENGTH_RULE.id,
+    section: str = MAX_LENGTH_RULE.section,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """Too many characters before the terminator are answered with [3003].
+
+    Table 1: "[3003][Command has reached the maximum length.] Too many characters before the NULL
+    character."
+    """
+    return _refused_with(
+        requirement,
+        section,
+        f"a command of {sent_length} characters",
+        reply,
+        {COMMAND_TOO_LONG},
+        "an over-long command",
+        transcript,
+    )
+
+
+# Which code an unmet precondition gets (Table 1), by the ``requires`` value that is not met.
+_REFUSAL_BY_PRECONDITION: dict[str, int] = {
+    "activated": NOT_ACTIVATED,
+    "deactivated": DEACTIVATION_NEEDED,
+    "not-in-error": IN_ERROR,
+}
+
+
+@check
+def precondition_refusal(
+    command: CommandSpec,
+    unmet: str,
+    reply: RobotMessage | None,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """A command whose precondition is unmet is refused with the documented code.
+
+    Not activated → [1005], needs deactivation → [1026] (simulation commands [1027]), in error → [1011]
+    (Table 1; §3.3.1). When the command's page does not list the code (e.g. DeactivateRobot while
+    deactivated, an instantaneous command in error mode), the manual leaves the reply open: a note.
+    """
+    expected_code = _REFUSAL_BY_PRECONDITION.get(unmet)
+    if expected_code is None:
+        raise ValueError(f"unknown precondition {unmet!r}")
+    errors = set(command.errors or ())
+    expected = {expected_code}
+    if unmet == "deactivated" and SIM_NEEDS_DEACTIVATION in errors:
+        expected = {SIM_NEEDS_DEACTIVATION, DEACTIVATION_NEEDED}
+    stated = bool(expected & errors) or (unmet == "not-in-error" and command.execution == "queued")
+    if unmet == "deactivated" and "deactivated" in tuple(command.requires or ()):
+        stated = True  # Table 1 defines [1026] for exactly this case
+    findings = _refused_with(
+        command.id,
+        command.section,
+        command.name,
+        reply,
+        expected,
+        f"an unmet precondition ({unmet})",
+        transcript,
+    )
+    if stated or not findings:
+        return findings
+    return [
+        Note(
+            command.id,
+            command.section,
+            str(reply) if reply is not None else "no reply",
+            f"{command.name} with its precondition '{unmet}' unmet: the page states no error code "
+            f"(by Table 1 it would be {sorted(expected)})",
+        )
+    ]
+
+
+@check
+def refused_in_error_mode(
+    command: CommandSpec,
+    reply: RobotMessage | None,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """In error mode a queued (motion) command is refused with [1011]; other commands either way → note.
+
+    §3.3.1: while in error mode the robot "responds with the message [1011][The robot is in error.] until
+    it receives a ResetError command"; the command pages let data requests run in any state (I-16).
+    """
+    if command.execution == "queued" or command.category == "motion":
+        return _refused_with(
+            command.id,
+            command.section,
+            command.name,
+            reply,
+            {IN_ERROR},
+            "a command in error mode",
+            transcript,
+        )
+    observed = str(reply) if reply is not None else "no reply"
+    if reply is not None and reply.code == IN_ERROR:
+        what = "refused it with [1011] (as §3.3.1 says)"
+    else:
+        what = "executed it (as its page allows in any state)"
+    return [Note(command.id, command.section, observed, f"in error mode the robot {what}: {command.name}")]
+
+
+@check
+def error_mode_entered(
+    code: CodeSpec,
+    status: RobotMessage | None,
+    error_seen: bool,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """An error that enters error mode is sent, and the next [2007] shows es = 1 (and pm = 1).
+
+    §3.3.1: "When this occurs, the robot sets the value of es (error state) to 1 in the response [2007]".
+    Whether a code enters error mode is the code's ``error_mode`` in ``specs/codes.yaml``; where the manual
+    does not say (``not-stated``), what happened is a note.
+    """
+    findings: list[Finding] = []
+    mode = code.error_mode
+    if not error_seen:
+        findings.append(
+            Deviation(
+                code.id,
+                code.section,
+                f"[{code.code}] sent when the fault occurs",
+                "no such message",
+                f"the fault was raised but [{code.code}] never arrived",
+                transcript,
+            )
+        )
+    es = _status_field(status, 3)
+    pm = _status_field(status, 4)
+    observed = str(status) if status is not None else "no [2007]"
+    if mode in ("enters", "not-resettable"):
+        if es != 1:
+            findings.append(
+                Deviation(
+                    code.id,
+                    code.section,
+                    "[2007] with es = 1 (error mode)",
+                    observed,
+                    f"after [{code.code}] the robot is not in error mode",
+                    transcript,
+                )
+            )
+        elif pm != 1:
+            findings.append(
+                Deviation(
+                    code.id,
+                    code.section,
+                    "[2007] with pm = 1 while in error mode (GetStatusRobot page)",
+                    observed,
+                    f"in error mode after [{code.code}] the motion is not paused",
+                    transcript,
+                )
+            )
+    elif mode == "none":
+        if es == 1:
+            findings.append(
+                Deviation(
+                    code.id,
+                    code.section,
+                    "no error mode ([2007] es = 0)",
+                    observed,
+                    f"[{code.code}] is not an error, yet the robot entered error mode",
+                    transcript,
+                )
+            )
+    else:
+        findings.append(
+            Note(
+                code.id,
+                code.section,
+                observed,
+                f"whether [{code.code}] enters error mode is not stated; es = {es}",
+            )
+        )
+    return findings
+
+
+@check
+def equivalent_reply(
+    requirement: str,
+    section: str,
+    variant: str,
+    reference: RobotMessage | None,
+    reply: RobotMessage | None,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """A variant form of a command (silent prefix, end-line terminator, no parentheses) gets the same reply.
+
+    §3.1.3: the '-' prefix only asks the robot not to log the command; §3: an end-line may replace the
+    NUL. The reply code must equal the canonical form's, and return values must have the same shape.
+    """
+    if reference is None:
+        raise ValueError("the canonical form got no reply: the suite cannot compare")
+    if reply is not None and reply.code == reference.code:
+        if _shape(reply) == _shape(reference):
+            return []
+    return [
+        Deviation(
+            requirement,
+            section,
+            f"the reply to the canonical form: [{reference.code}] with {_shape(reference)} value(s)",
+            str(reply) if reply is not None else "no reply",
+            f"{variant} got a different reply than the canonical form",
+            transcript,
+        )
+    ]
+
+
+@check
+def second_control_connection_refused(
+    requirement: str,
+    section: str,
+    first_message: RobotMessage | None,
+    closed_by_robot: bool,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """A second control connection gets [3001] and is then closed by the robot.
+
+    §3.1.1: "Only one control connection is allowed at a time"; Table 1: "[3001][Another user is already
+    connected, closing connection.] … The robot disconnects from the user immediately after sending this
+    message."
+    """
+    findings: list[Finding] = []
+    if first_message is None or first_message.code != ANOTHER_USER:
+        findings.append(
+            Deviation(
+                requirement,
+                section,
+                "[3001][Another user is already connected, closing connection.]",
+                str(first_message) if first_message is not None else "no message",
+                "a second control connection was not refused with [3001]",
+                transcript,
+            )
+        )
+    if not closed_by_robot:
+        findings.append(
+            Deviation(
+                requirement,
+                section,
+                "the robot closes the second control connection",
+                "the connection stayed open",
+                "the second control connection was not closed by the robot",
+                transcript,
+            )
+        )
+    return findings
+
+
+@check
+def banner_received(
+    requirement: str,
+    section: str,
+    port: str,
+    first_message: RobotMessage | None,
+    pattern: str | None = None,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """The first message on a new control or monitoring connection is the banner [3000].
+
+    Table 2: "[3000][Connected to … x_x_x.x.x.] Confirms connection to robot"; Table 3 lists it for the
+    monitoring port. The text after "Connected to" is elided in the manual: a banner that does not match
+    the robot profile's pattern is only a note.
+    """
+    if first_message is None or first_message.code != 3000:
+        return [
+            Deviation(
+                requirement,
+                section,
+                "[3000][Connected to …] as the first message",
+                str(first_message) if first_message is not None else "no message",
+                f"no banner on a new {port} connection",
+                transcript,
+            )
+        ]
+    if pattern and re.search(pattern, first_message.body) is None:
+        return [
+            Note(
+                requirement,
+                section,
+                str(first_message),
+                f"the {port} banner does not match the profile's pattern {pattern!r}",
+            )
+        ]
+    return []
+
+
+def _refused_with(
+    requirement: str,
+    section: str,
+    sent: str,
+    reply: RobotMessage | None,
+    expected: Collection[int],
+    what: str,
+    transcript: tuple[TranscriptEntry, ...],
+) -> list[Finding]:
+    if reply is not None and reply.code in expected:
+        return []
+    wanted = " or ".join(f"[{code}]" for code in sorted(expected))
+    if reply is None:
+        return [
+            Deviation(
+                requirement,
+                section,
+                f"{sent} refused with {wanted}",
+                "no reply (the command was accepted silently)",
+                f"{what} was not refused: {sent}",
+                transcript,
+            )
+        ]
+    return [
+        Deviation(
+            requirement,
+            section,
+            f"{sent} refused with {wanted}",
+            str(reply),
+            f"{what} got [{reply.code}] instead of {wanted}: {sent}",
+            transcript,
+        )
+    ]
+
+
+def _errata_of(command: CommandSpec) -> str:
+    return ", ".join(command.errata or ()) or "errata"
+
+
+def _expected_codes(command: CommandSpec) -> str:
+    parts = [f"replies {sorted(command.replies or ())}"]
+    if command.errors:
+        parts.append(f"errors {sorted(command.errors)}")
+    generic = generic_codes(command)
+    if generic:
+        parts.append(f"generic {sorted(generic)}")
+    return "; ".join(parts)
+
+
+def _shape(message: RobotMessage) -> int:
+    """How many comma-separated values a body has (0 when empty, -1 for a descriptive text)."""
+    if message.body == "":
+        return 0
+    if any(char.isalpha() for char in message.body.replace("e-", "").replace("e+", "")):
+        return -1
+    return message.body.count(",") + 1
+
+
+def _status_field(status: RobotMessage | None, index: int) -> int | None:
+    if status is None or status.code != 2007:
+        return None
+    values = [part.strip() for part in status.body.split(",")]
+    if index >= len(values):
+        return None
+    try:
+        return int(values[index])
+    except ValueError:
+        return None

@@ -1,0 +1,131 @@
+"""Checks on the steps of the documented sequences (specs/safety.yaml; chapter §3.3)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Protocol
+
+from conformance.checks._findings import Deviation, Finding, Note
+from conformance.checks._registry import check
+from conformance.checks._values import values_of
+from conformance.protocol import RobotMessage
+from conformance.transcript import TranscriptEntry
+
+
+class ExpectedLike(Protocol):
+    """What a step expects of one message (``conformance.spec.ExpectedMessage`` fits)."""
+
+    @property
+    def code(self) -> int: ...
+
+    @property
+    def payload(self) -> tuple[str, ...] | None: ...
+
+    @property
+    def optional(self) -> bool: ...
+
+
+@dataclass(frozen=True)
+class ExpectedMessage:
+    """A message a step must produce: its code and, when given, its return values (as text).
+
+    ``alternates`` are codes another source gives for the same message (errata, e.g. I-1: [3081] or
+    [3086] for a connection drop): seeing one is a note. An ``optional`` message whose presence the
+    manual leaves open is a note when missing.
+    """
+
+    code: int
+    payload: tuple[str, ...] | None = None
+    alternates: tuple[int, ...] = ()
+    optional: bool = False
+
+    def __str__(self) -> str:
+        return describe_expected(self)
+
+
+def describe_expected(item: ExpectedLike) -> str:
+    body = ",".join(item.payload) if item.payload is not None else "…"
+    return f"[{item.code}][{body}]"
+
+
+def _matches(item: ExpectedLike, message: RobotMessage, code: int) -> bool:
+    if message.code != code:
+        return False
+    return item.payload is None or values_of(message) == [str(value).strip() for value in item.payload]
+
+
+@check
+def sequence_step_conformance(
+    expected: Sequence[ExpectedLike],
+    observed: Sequence[RobotMessage],
+    any_order: bool,
+    requirement: str,
+    section: str,
+    step: str,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """A step of a documented sequence produces its expected messages, in order unless any order is allowed.
+
+    §3.3: e.g. E-Stop "sends the message [3070][1], along with the messages [2044] … and [2004] …": the
+    manual joins them with "along with" only, so the spec marks them ``any_order``. Other messages may be
+    interleaved (status, monitoring data).
+    """
+    used: set[int] = set()
+    missing: list[ExpectedLike] = []
+    alternates: list[str] = []
+    absent_optional: list[ExpectedLike] = []
+    cursor = 0
+    for item in expected:
+        start = 0 if any_order else cursor
+        index = _find(item, observed, used, start, item.code)
+        alternate_code: int | None = None
+        if index is None:
+            for code in tuple(getattr(item, "alternates", ()) or ()):
+                index = _find(item, observed, used, start, code)
+                if index is not None:
+                    alternate_code = code
+                    break
+        if index is None:
+            (absent_optional if item.optional else missing).append(item)
+            continue
+        used.add(index)
+        if not any_order:
+            cursor = index + 1
+        if alternate_code is not None:
+            alternates.append(f"{observed[index]} instead of {describe_expected(item)}")
+    findings: list[Finding] = []
+    seen = " ".join(str(m) for m in observed[:12]) or "nothing"
+    if missing:
+        order = "in any order" if any_order else "in this order"
+        findings.append(
+            Deviation(
+                requirement,
+                section,
+                f"{step}: {' '.join(describe_expected(item) for item in expected)} ({order})",
+                seen,
+                f"{step}: missing {' '.join(describe_expected(item) for item in missing)}",
+                transcript,
+            )
+        )
+    for text in alternates:
+        findings.append(Note(requirement, section, text, f"{step}: the other reading's code was sent"))
+    for item in absent_optional:
+        findings.append(
+            Note(
+                requirement,
+                section,
+                seen,
+                f"{step}: {describe_expected(item)} (left open by the manual) not sent",
+            )
+        )
+    return findings
+
+
+def _find(
+    item: ExpectedLike, observed: Sequence[RobotMessage], used: set[int], start: int, code: int
+) -> int | None:
+    for index in range(start, len(observed)):
+        if index not in used and _matches(item, observed[index], code):
+            return index
+    return None
