@@ -1,0 +1,74 @@
+"""The conformance engine: cases, their context, the runner and ``meca-conformance run``.
+
+See docs/contracts.md ("Engine") for the seams with the suite, the transport and the reporting.
+"""
+
+from conformance.engine._baseline import Baseline, BaselineError, load_baseline
+from conformance.engine._case import (
+    CASE_MARKERS,
+    Case,
+    CaseDeadlineExceeded,
+    CaseResult,
+    DryRunStop,
+    MotionNotAllowed,
+    Outcome,
+    SkipCase,
+    SuiteError,
+)
+from conformance.engine._channels import (
+    ChannelFactory,
+    DryChannelFactory,
+    DryLog,
+    TrackingFactory,
+    TransportChannelFactory,
+    describe_error,
+)
+from conformance.engine._context import MOTION_NOT_ALLOWED, NO_STIMULUS_PORT, CaseContext, ControlSession
+from conformance.engine._guard import MotionGuard, motion_command_names
+from conformance.engine._main import add_engine_arguments, run_main
+from conformance.engine._options import PROFILE_SETTINGS, Profile, ProfileSettings, RunOptions, Target
+from conformance.engine._runner import EXIT_DEVIATIONS, EXIT_ERROR, EXIT_OK, RunListener, Runner, RunRecord
+from conformance.engine._select import SelectionError, compile_selection, select_cases
+
+__all__ = [
+    "CASE_MARKERS",
+    "EXIT_DEVIATIONS",
+    "EXIT_ERROR",
+    "EXIT_OK",
+    "MOTION_NOT_ALLOWED",
+    "NO_STIMULUS_PORT",
+    "PROFILE_SETTINGS",
+    "Baseline",
+    "BaselineError",
+    "Case",
+    "CaseContext",
+    "CaseDeadlineExceeded",
+    "CaseResult",
+    "ChannelFactory",
+    "ControlSession",
+    "DryChannelFactory",
+    "DryLog",
+    "DryRunStop",
+    "MotionGuard",
+    "MotionNotAllowed",
+    "Outcome",
+    "Profile",
+    "ProfileSettings",
+    "RunListener",
+    "RunOptions",
+    "RunRecord",
+    "Runner",
+    "SelectionError",
+    "SkipCase",
+    "SuiteError",
+    "Target",
+    "TrackingFactory",
+    "TransportChannelFactory",
+    "add_engine_arguments",
+    "compile_selection",
+    "describe_error",
+    "load_baseline",
+    "motion_command_names",
+    "run_main",
+    "select_cases",
+]

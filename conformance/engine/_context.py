@@ -1,0 +1,236 @@
+"""What a case sees of the run: specs, target, options, channels, and where findings go."""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any, NoReturn
+
+from conformance.checks._findings import Deviation, Finding, Note
+from conformance.engine._case import CaseDeadlineExceeded, SkipCase, SuiteError
+from conformance.engine._channels import ChannelFactory
+from conformance.engine._guard import MotionGuard
+from conformance.engine._options import RunOptions, Target
+from conformance.transcript import Recorder
+
+if TYPE_CHECKING:
+    from conformance.spec import SpecSet
+    from conformance.transport import ControlChannel, MonitoringChannel, StimulusChannel
+
+MOTION_NOT_ALLOWED = "motion not allowed on a real target without --allow-motion"
+NO_STIMULUS_PORT = "no stimulus port given (--stimulus-port)"
+
+
+def _close_quietly(channel: Any) -> None:
+    try:
+        channel.close()
+    except Exception:  # closing a broken link must not turn a verdict into an error
+        pass
+
+
+class ControlSession:
+    """The shared control connection of a run: opened on first use, dropped when a case loses it.
+
+    A robot accepts one control client at a time (§3.1.1), so every case shares this one session rather
+    than opening its own; a case that needs the slot (connection rules) calls ``release_control()``.
+    """
+
+    def __init__(
+        self,
+        factory: ChannelFactory,
+        recorder: Recorder,
+        guard: MotionGuard,
+        timeout: float,
+        on_banner: Callable[[Any], None] | None = None,
+    ) -> None:
+        self._factory = factory
+        self._recorder = recorder
+        self._guard = guard
+        self._timeout = timeout
+        self._on_banner = on_banner
+        self._channel: ControlChannel | None = None
+        self._lock = threading.RLock()
+
+    @property
+    def is_open(self) -> bool:
+        return self._channel is not None
+
+    def get(self) -> ControlChannel:
+        with self._lock:
+            if self._channel is not None and _lost(self._channel):
+                self.drop()
+            if self._channel is None:
+                self._channel = self._factory.open_control(self._recorder, self._guard.fork(), self._timeout)
+                if self._on_banner is not None:
+                    self._on_banner(self._channel)
+            return self._channel
+
+    def drop(self) -> None:
+        """Close the session (if any); the next use reconnects."""
+        with self._lock:
+            channel, self._channel = self._channel, None
+        if channel is not None:
+            _close_quietly(channel)
+
+
+def _lost(channel: Any) -> bool:
+    """True when the transport already knows the connection is gone (peer closed or reset)."""
+    for name in ("is_closed", "closed"):
+        value = getattr(channel, name, None)
+        if isinstance(value, bool):
+            return value
+    return False
+
+
+class CaseContext:
+    """Handed to every case function (docs/contracts.md, Engine).
+
+    Channels opened with :meth:`open_control`, :meth:`open_monitor` and :meth:`stimulus` belong to the
+    case and are closed when it ends; :attr:`control` is the run's shared session.
+    """
+
+    def __init__(
+        self,
+        *,
+        case_id: str,
+        specs: SpecSet,
+        target: Target,
+        options: RunOptions,
+        recorder: Recorder,
+        factory: ChannelFactory,
+        session: ControlSession,
+        guard: MotionGuard,
+        deadline: float,
+    ) -> None:
+        self.case_id = case_id
+        self.specs = specs
+        self.target = target
+        self.options = options
+        self.recorder = recorder
+        self.deadline = deadline  # time.monotonic() by which the case must be done
+        self._factory = factory
+        self._session = session
+        self._guard = guard
+        self._owned: list[Any] = []
+        self._stimulus: StimulusChannel | None = None
+        self._lock = threading.Lock()
+        self._expired: str | None = None
+        self.deviations: list[Deviation] = []
+        self.notes: list[Note] = []
+        self.exercised: set[str] = set()
+        self.released_control = False
+
+    # ------------------------------------------------------------------ time
+    def remaining(self) -> float:
+        """Seconds left of the case's budget (never negative)."""
+        return max(0.0, self.deadline - time.monotonic())
+
+    def timeout(self, seconds: float) -> float:
+        """A wait of ``seconds`` under the standard profile, scaled and capped by the case deadline."""
+        return max(0.001, min(self.options.scaled(seconds), self.remaining()))
+
+    # ------------------------------------------------------------------ channels
+    def _check_alive(self) -> None:
+        if self._expired is not None:
+            raise CaseDeadlineExceeded(self._expired)
+
+    @property
+    def control(self) -> ControlChannel:
+        """The shared control session: connected on first use, reconnected after a case lost it."""
+        self._check_alive()
+        return self._session.get()
+
+    def release_control(self) -> None:
+        """Close the shared session (for cases about connection rules); the next case reconnects."""
+        self._check_alive()
+        self.released_control = True
+        self._session.drop()
+
+    def _own(self, channel: Any) -> Any:
+        with self._lock:
+            if self._expired is not None:
+                _close_quietly(channel)
+                raise CaseDeadlineExceeded(self._expired)
+            self._owned.append(channel)
+        return channel
+
+    def open_control(self) -> ControlChannel:
+        """Another control connection (closed at case end); the endpoint may refuse it with 3001."""
+        self._check_alive()
+        channel: ControlChannel = self._own(
+            self._factory.open_control(self.recorder, self._guard.fork(), self.connect_timeout)
+        )
+        return channel
+
+    def open_monitor(self) -> MonitoringChannel:
+        """A monitoring connection (closed at case end)."""
+        self._check_alive()
+        channel: MonitoringChannel = self._own(
+            self._factory.open_monitor(self.recorder, self.connect_timeout)
+        )
+        return channel
+
+    def stimulus(self) -> StimulusChannel:
+        """The stimulus channel of the case (opened once, closed at case end); skips without a port."""
+        self._check_alive()
+        if self.target.stimulus_port is None:
+            self.skip(NO_STIMULUS_PORT)
+        if self._stimulus is None:
+            self._stimulus = self._own(self._factory.open_stimulus(self.recorder, self.connect_timeout))
+        return self._stimulus
+
+    @property
+    def connect_timeout(self) -> float:
+        return min(self.options.connect_timeout_s, max(0.5, self.remaining()))
+
+    @property
+    def motion_allowed(self) -> bool:
+        return self.target.motion_allowed_by_default or self.options.allow_motion
+
+    # ------------------------------------------------------------------ verdicts
+    def require(self, *needs: str) -> None:
+        """Skip the case (with the reason) unless the run can meet every need."""
+        for need in needs:
+            if need == "motion":
+                if not self.motion_allowed:
+                    self.skip(MOTION_NOT_ALLOWED)
+            elif need == "stimulus" or need.startswith("stimulus:"):
+                if self.target.stimulus_port is None:
+                    self.skip(NO_STIMULUS_PORT)
+            elif need == "deactivation":
+                continue  # deactivating engages the brakes: safe on any target
+            else:
+                raise SuiteError(f"case {self.case_id} needs {need!r}, which the engine does not know")
+
+    def report(self, *findings: Finding) -> None:
+        """Record findings: a Deviation makes the outcome ``deviation``, a Note ``informational``."""
+        for finding in findings:
+            if isinstance(finding, Deviation):
+                self.deviations.append(finding)
+            elif isinstance(finding, Note):
+                self.notes.append(finding)
+            else:
+                raise SuiteError(f"not a finding: {finding!r}")
+
+    def exercise(self, *requirement_ids: str) -> None:
+        """Count requirements as exercised (coverage) beyond the case's own ``requirements``."""
+        self.exercised.update(requirement_ids)
+
+    def skip(self, reason: str) -> NoReturn:
+        raise SkipCase(reason)
+
+    # ------------------------------------------------------------------ engine side
+    def expire(self, why: str) -> None:
+        """Deadline passed: refuse further use and close the case's channels (unblocks its waits)."""
+        with self._lock:
+            self._expired = why
+            owned, self._owned = self._owned, []
+        for channel in owned:
+            _close_quietly(channel)
+
+    def close_owned(self) -> None:
+        with self._lock:
+            owned, self._owned = self._owned, []
+        for channel in owned:
+            _close_quietly(channel)

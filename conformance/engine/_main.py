@@ -1,0 +1,264 @@
+"""``meca-conformance run``: the composition root that wires specs, cases, target, runner and reports.
+
+This module is the one place in the engine that reaches up into :mod:`conformance.reporting` (lazily,
+inside :func:`run_main`): the runner itself only emits events to listeners.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import sys
+from collections.abc import Callable, Iterator, Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, TextIO
+
+from conformance.engine._baseline import Baseline, BaselineError, load_baseline
+from conformance.engine._case import Case, Outcome
+from conformance.engine._channels import DryChannelFactory, DryLog, TransportChannelFactory, describe_error
+from conformance.engine._options import (
+    DEFAULT_EMULATOR_VELOCITY_PERCENT,
+    DEFAULT_REAL_VELOCITY_PERCENT,
+    Profile,
+    RunOptions,
+    Target,
+)
+from conformance.engine._runner import EXIT_ERROR, EXIT_OK, Runner
+from conformance.engine._select import SelectionError, select_cases
+
+if TYPE_CHECKING:
+    from conformance.spec import SpecSet
+
+PROG = "meca-conformance"
+
+CaseCollector = Callable[[Any], Sequence[Case]]
+
+
+class UsageError(Exception):
+    """A problem with what the user asked for: one line on stderr, exit 2."""
+
+
+def add_engine_arguments(run_parser: argparse.ArgumentParser) -> None:
+    """Options of ``run`` beyond interfaces.md that the engine reads (cli.py adds them to ``run``)."""
+    run_parser.add_argument(
+        "--velocity",
+        type=float,
+        default=None,
+        metavar="PERCENT",
+        help=f"joint velocity for suite motion (default {DEFAULT_REAL_VELOCITY_PERCENT:g} on a real target)",
+    )
+
+
+def _fail(message: str) -> int:
+    sys.stderr.write(f"{PROG}: error: {message}\n")
+    sys.stderr.flush()
+    return EXIT_ERROR
+
+
+def _load_specs(args: argparse.Namespace) -> SpecSet:
+    from conformance.spec import SpecError, load_specs
+
+    try:
+        return load_specs(getattr(args, "specs", None))
+    except SpecError as error:
+        raise UsageError(f"the specs do not load: {error}") from None
+
+
+def _collect(specs: Any) -> Sequence[Case]:
+    from conformance.suite import collect_cases
+
+    cases: Sequence[Case] = collect_cases(specs)
+    return cases
+
+
+def _options(args: argparse.Namespace, emulated: bool) -> RunOptions:
+    velocity = getattr(args, "velocity", None)
+    if velocity is None:
+        velocity = DEFAULT_EMULATOR_VELOCITY_PERCENT if emulated else DEFAULT_REAL_VELOCITY_PERCENT
+    if not 0 < velocity <= 100:
+        raise UsageError(f"--velocity must be in (0, 100] percent, not {velocity:g}")
+    return RunOptions(
+        allow_motion=bool(getattr(args, "allow_motion", False)),
+        profile=Profile(getattr(args, "profile", "standard") or "standard"),
+        seed=int(getattr(args, "seed", 0) or 0),
+        velocity_percent=float(velocity),
+        dry_run=bool(getattr(args, "dry_run", False)),
+    )
+
+
+def _baseline(args: argparse.Namespace) -> Baseline:
+    path = getattr(args, "baseline", None)
+    if path is None:
+        return Baseline()
+    try:
+        return load_baseline(Path(path))
+    except BaselineError as error:
+        raise UsageError(str(error)) from None
+
+
+def run_main(
+    args: argparse.Namespace,
+    *,
+    specs: Any = None,
+    collect: CaseCollector | None = None,
+    out: TextIO | None = None,
+    err: TextIO | None = None,
+) -> int:
+    """Run the suite as ``args`` says; return the exit code (0 conformant, 1 deviations, 2 error).
+
+    ``specs`` and ``collect`` replace the spec loader and :func:`conformance.suite.collect_cases`
+    (tests run the engine on a few fake cases this way).
+    """
+    stdout = out if out is not None else sys.stdout
+    stderr = err if err is not None else sys.stderr
+    try:
+        loaded = specs if specs is not None else _load_specs(args)
+        cases = list((collect or _collect)(loaded))
+        try:
+            selected = select_cases(cases, getattr(args, "select", None))
+        except SelectionError as error:
+            raise UsageError(f"--select: {error}") from None
+        if not selected:
+            raise UsageError(f"no case matches --select {args.select!r} (see --list)")
+        if getattr(args, "list", False):
+            _print_list(selected, stdout)
+            return EXIT_OK
+        baseline = _baseline(args)
+        if getattr(args, "dry_run", False):
+            return _dry_run(args, loaded, selected, stdout)
+        return _live_run(args, loaded, selected, baseline, stdout, stderr)
+    except UsageError as error:
+        stderr.write(f"{PROG}: error: {error}\n")
+        return EXIT_ERROR
+
+
+def _print_list(cases: Sequence[Case], out: TextIO) -> None:
+    width = max(len(case.id) for case in cases)
+    for case in cases:
+        out.write(f"{case.id:<{width}}  {case.title}\n")
+
+
+# -------------------------------------------------------------------------------------------------- dry run
+
+
+def _target_from_args(args: argparse.Namespace) -> Target:
+    return Target(
+        host=args.target,
+        control_port=args.control_port,
+        monitor_port=args.monitor_port,
+        stimulus_port=getattr(args, "stimulus_port", None),
+        emulated=False,
+    )
+
+
+def _dry_run(args: argparse.Namespace, specs: Any, cases: Sequence[Case], out: TextIO) -> int:
+    """Print what each case would send, connecting to nothing (docs/contracts.md, "Dry run")."""
+    if getattr(args, "target", None) is None:
+        # The bundled emulator is not started: its ports would be chosen at start, so show placeholders.
+        target = Target("127.0.0.1", 0, 0, stimulus_port=0, emulated=True)
+    else:
+        target = _target_from_args(args)
+    options = _options(args, target.emulated)
+    log = DryLog()
+    runner = Runner(specs=specs, target=target, options=options, factory=DryChannelFactory(log))
+    where = "the bundled emulator" if target.emulated else f"{target.host}:{target.control_port}"
+    out.write(f"dry run against {where}: commands each case would send (nothing is connected)\n")
+    for case in cases:
+        log.clear()
+        result = runner.run_case(case)
+        out.write(f"\n{case.id}  {case.title}\n")
+        if case.planned_commands:
+            for command in case.planned_commands:
+                out.write(f"    plan  {command}\n")
+        for channel, text in log.sent:
+            out.write(f"    {channel:<8}{text}\n")
+        if result.outcome is Outcome.SKIPPED:
+            out.write(f"    (skipped: {result.reason})\n")
+        elif result.outcome is Outcome.ERROR:
+            out.write(f"    (stops: {result.reason})\n")
+        elif result.reason:
+            out.write(f"    (then {result.reason}; later commands depend on the replies)\n")
+    runner.close()
+    return EXIT_OK
+
+
+# -------------------------------------------------------------------------------------------------- live run
+
+
+@contextlib.contextmanager
+def _bundled_emulator() -> Iterator[Target]:
+    try:
+        from conformance.emulator import EmulatorConfig, EmulatorThread
+    except ImportError as error:
+        raise UsageError(f"the bundled emulator is not available: {error}") from None
+    emulator = EmulatorThread(
+        EmulatorConfig(host="127.0.0.1", control_port=0, monitor_port=0, stimulus_port=0)
+    )
+    try:
+        emulator.start()
+    except Exception as error:
+        raise UsageError(f"cannot start the bundled emulator: {describe_error(error)}") from None
+    try:
+        yield Target(
+            host="127.0.0.1",
+            control_port=emulator.control_port,
+            monitor_port=emulator.monitor_port,
+            stimulus_port=emulator.stimulus_port,
+            emulated=True,
+        )
+    finally:
+        emulator.stop()
+
+
+def _live_run(
+    args: argparse.Namespace,
+    specs: Any,
+    cases: Sequence[Case],
+    baseline: Baseline,
+    out: TextIO,
+    err: TextIO,
+) -> int:
+    from conformance.reporting import ConsoleProgress, ReportWriter, print_summary
+
+    report_dir = Path(getattr(args, "report_dir", None) or "conformance-report")
+    try:
+        report_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise UsageError(
+            f"cannot create the report directory {report_dir}: {error.strerror or error}"
+        ) from None
+
+    target_context: contextlib.AbstractContextManager[Target]
+    if getattr(args, "target", None) is None:
+        target_context = _bundled_emulator()
+    else:
+        target_context = contextlib.nullcontext(_target_from_args(args))
+    with target_context as target:
+        options = _options(args, target.emulated)
+        writer = ReportWriter(report_dir)
+        runner = Runner(
+            specs=specs,
+            target=target,
+            options=options,
+            factory=TransportChannelFactory(target),
+            baseline=baseline,
+            listeners=[writer],
+        )
+        record = runner.new_record(cases)
+        record.select = getattr(args, "select", None)
+        record.baseline = str(args.baseline) if getattr(args, "baseline", None) is not None else None
+        try:
+            unreachable = runner.connect()
+            if unreachable is not None:
+                record.error = f"cannot reach {target.host}:{target.control_port}: {unreachable}"
+                err.write(f"{PROG}: error: {record.error}\n")
+            else:
+                runner.listeners.append(ConsoleProgress(err))
+            runner.run(cases, record)
+        except KeyboardInterrupt:
+            record.interrupted = True
+            record.error = record.error or "the run was interrupted (Ctrl-C)"
+        finally:
+            writer.write(record, final=True)
+        print_summary(record, out, report_dir)
+        return record.exit_code()

@@ -1,0 +1,78 @@
+"""How a run is configured (RunOptions) and what it runs against (Target)."""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+
+
+class Profile(enum.StrEnum):
+    """How hard a run looks: time budgets and Hypothesis example counts scale with it."""
+
+    QUICK = "quick"
+    STANDARD = "standard"
+    THOROUGH = "thorough"
+
+
+@dataclass(frozen=True)
+class ProfileSettings:
+    """``time_scale`` multiplies every case budget and suite wait; ``examples`` is for Hypothesis."""
+
+    time_scale: float
+    examples: int
+
+
+PROFILE_SETTINGS: dict[Profile, ProfileSettings] = {
+    Profile.QUICK: ProfileSettings(time_scale=0.5, examples=10),
+    Profile.STANDARD: ProfileSettings(time_scale=1.0, examples=50),
+    Profile.THOROUGH: ProfileSettings(time_scale=3.0, examples=300),
+}
+
+#: Conservative joint velocity for suite motion on a real robot (percent of the maximum).
+DEFAULT_REAL_VELOCITY_PERCENT = 10.0
+#: On the bundled emulator nothing can be hurt; full speed keeps the run short.
+DEFAULT_EMULATOR_VELOCITY_PERCENT = 100.0
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    """Run-level knobs a case may read (``ctx.options``)."""
+
+    allow_motion: bool = False
+    profile: Profile = Profile.STANDARD
+    seed: int = 0
+    velocity_percent: float = DEFAULT_REAL_VELOCITY_PERCENT
+    dry_run: bool = False
+    connect_timeout_s: float = 5.0
+
+    @property
+    def examples(self) -> int:
+        """Hypothesis ``max_examples`` for this profile."""
+        return PROFILE_SETTINGS[self.profile].examples
+
+    @property
+    def time_scale(self) -> float:
+        return PROFILE_SETTINGS[self.profile].time_scale
+
+    def scaled(self, seconds: float) -> float:
+        """A time budget of the ``standard`` profile, scaled to this run's profile."""
+        return seconds * self.time_scale
+
+
+@dataclass
+class Target:
+    """The endpoint: from the command line, then ``banner`` and ``firmware`` from the first connection."""
+
+    host: str
+    control_port: int
+    monitor_port: int
+    stimulus_port: int | None = None
+    emulated: bool = False
+    banner: str | None = None
+    firmware: str | None = None
+    extra: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def motion_allowed_by_default(self) -> bool:
+        """Only the bundled emulator runs motion without ``--allow-motion``."""
+        return self.emulated

@@ -1,0 +1,104 @@
+"""What a person sees: a live progress line on stderr and a summary table at the end on stdout."""
+
+from __future__ import annotations
+
+import textwrap
+from pathlib import Path
+from typing import TextIO
+
+from conformance.engine import Case, CaseResult, Outcome, RunRecord
+
+_WIDTH = 110
+
+
+class ConsoleProgress:
+    """``[12/240] CMD-SetJointVel passed`` per case; on a terminal the line is rewritten in place."""
+
+    def __init__(self, stream: TextIO) -> None:
+        self.stream = stream
+        self.live = bool(getattr(stream, "isatty", lambda: False)())
+
+    def run_started(self, run: RunRecord) -> None:
+        pass
+
+    def case_started(self, run: RunRecord, case: Case, index: int) -> None:
+        if self.live:
+            self._line(f"[{index}/{len(run.cases)}] {case.id} …", final=False)
+
+    def case_finished(self, run: RunRecord, result: CaseResult, index: int) -> None:
+        line = f"[{index}/{len(run.cases)}] {result.case_id} {result.outcome.value}"
+        if result.outcome in (Outcome.SKIPPED, Outcome.ERROR) and result.reason:
+            line += f" ({result.reason})"
+        keep = result.outcome in (Outcome.DEVIATION, Outcome.ERROR) or not self.live
+        self._line(line, final=keep)
+
+    def run_finished(self, run: RunRecord) -> None:
+        if self.live:
+            self.stream.write("\r\x1b[K")
+            self.stream.flush()
+
+    def _line(self, text: str, *, final: bool) -> None:
+        if self.live:
+            self.stream.write("\r\x1b[K" + text[:_WIDTH] + ("\n" if final else ""))
+        else:
+            self.stream.write(text + "\n")
+        self.stream.flush()
+
+
+def _row(cells: list[str], widths: list[int]) -> str:
+    return "  ".join(cell.ljust(width) for cell, width in zip(cells, widths, strict=True)).rstrip()
+
+
+def summary_text(record: RunRecord, report_dir: Path | None = None) -> str:
+    """Outcome counts, then every deviation with requirement, section, expected and observed."""
+    counts = record.counts()
+    lines = [""]
+    target = "the bundled emulator" if record.target.emulated else record.target.host
+    lines.append(
+        f"meca-conformance: {len(record.results)} cases against {target} in {record.duration_s:.1f} s"
+    )
+    if record.target.banner:
+        lines.append(f"banner: {record.target.banner}")
+    widths = [20, 6]
+    lines.append(_row(["outcome", "cases"], widths))
+    lines.append(_row(["-" * 20, "-" * 6], widths))
+    for outcome in Outcome:
+        lines.append(_row([outcome.value, str(counts[outcome])], widths))
+    deviating = [r for r in record.results if r.deviations and r.outcome is not Outcome.ERROR]
+    if deviating:
+        lines.append("")
+        lines.append("deviations:")
+        header = ["case", "requirement", "section", "expected / observed"]
+        widths = [28, 24, 14, _WIDTH - 28 - 24 - 14 - 6]
+        lines.append(_row(header, widths))
+        lines.append(_row(["-" * w for w in widths], widths))
+        for result in deviating:
+            for deviation, known in zip(result.deviations, result.expected, strict=True):
+                mark = " (expected)" if known else ""
+                first = f"expected: {deviation.expected}"
+                second = f"observed: {deviation.observed}"
+                wrapped = textwrap.wrap(first, widths[3]) + textwrap.wrap(second, widths[3])
+                cells = [result.case_id[:28], deviation.requirement[:24] + mark, deviation.section[:14]]
+                lines.append(_row([*cells, wrapped[0] if wrapped else ""], widths))
+                for more in wrapped[1:]:
+                    lines.append(_row(["", "", "", more], widths))
+    errors = [r for r in record.results if r.outcome is Outcome.ERROR]
+    if errors:
+        lines.append("")
+        lines.append(f"errors ({len(errors)}; the suite or the link failed, not the endpoint):")
+        for result in errors[:20]:
+            lines.append(f"  {result.case_id}: {result.reason}"[:_WIDTH])
+        if len(errors) > 20:
+            lines.append(f"  … and {len(errors) - 20} more (see report.json)")
+    if record.error:
+        lines.append("")
+        lines.append(f"run error: {record.error}")
+    if report_dir is not None:
+        lines.append("")
+        lines.append(f"report: {report_dir}/report.json, junit.xml, capture.pcap")
+    return "\n".join(lines) + "\n"
+
+
+def print_summary(record: RunRecord, stream: TextIO, report_dir: Path | None = None) -> None:
+    stream.write(summary_text(record, report_dir))
+    stream.flush()

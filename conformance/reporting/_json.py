@@ -1,0 +1,132 @@
+"""report.json (interfaces.md, "Report directory"), validated against ``report.schema.json``."""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from functools import cache
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from conformance import __version__
+from conformance.engine import CaseResult, Outcome, RunRecord
+from conformance.reporting._coverage import coverage
+
+REPORT_SCHEMA_ID = "meca-conformance/report/1"
+
+#: summary key for each outcome (interfaces.md names the first six; informational is an extension).
+SUMMARY_KEYS: dict[Outcome, str] = {
+    Outcome.PASSED: "passed",
+    Outcome.DEVIATION: "deviations",
+    Outcome.EXPECTED_DEVIATION: "expected_deviations",
+    Outcome.SKIPPED: "skipped",
+    Outcome.ERROR: "errors",
+    Outcome.INFORMATIONAL: "informational",
+}
+
+
+@cache
+def report_schema() -> dict[str, Any]:
+    """The JSON Schema of report.json (shipped as ``conformance/reporting/report.schema.json``)."""
+    text = resources.files("conformance.reporting").joinpath("report.schema.json").read_text(encoding="utf-8")
+    schema: dict[str, Any] = json.loads(text)
+    return schema
+
+
+def _case_entry(result: CaseResult) -> dict[str, Any]:
+    return {
+        "id": result.case_id,
+        "title": result.title,
+        "requirements": list(result.requirements),
+        "section": result.section,
+        "outcome": result.outcome.value,
+        "duration_s": round(result.duration_s, 6),
+        "deviations": [
+            {
+                "requirement": deviation.requirement,
+                "section": deviation.section,
+                "expected": deviation.expected,
+                "observed": deviation.observed,
+                "message": deviation.message,
+                "expected_deviation": known,
+            }
+            for deviation, known in zip(result.deviations, result.expected, strict=True)
+        ],
+        "notes": [
+            {"requirement": n.requirement, "section": n.section, "observed": n.observed, "message": n.message}
+            for n in result.notes
+        ],
+        "reason": result.reason or None,
+        "detail": result.detail or None,
+        "markers": sorted(result.markers),
+        "transcript": {"first": result.transcript_span[0], "end": result.transcript_span[1]},
+    }
+
+
+def _spec_version(specs: object) -> str | None:
+    version = getattr(specs, "version", None)
+    return None if version is None else str(version)
+
+
+def build_report(record: RunRecord) -> dict[str, Any]:
+    """The report.json document of ``record`` (complete or not: a run that died still has one)."""
+    counts = record.counts()
+    summary: dict[str, int] = {"cases": len(record.results)}
+    summary.update({SUMMARY_KEYS[outcome]: counts[outcome] for outcome in Outcome})
+    summary["selected"] = len(record.cases)
+    summary["unexpected_deviation_findings"] = sum(len(r.unexpected_deviations) for r in record.results)
+    target = record.target
+    options = record.options
+    return {
+        "schema": REPORT_SCHEMA_ID,
+        "suite": {
+            "version": __version__,
+            "spec_version": _spec_version(record.specs),
+            "profile": options.profile.value,
+            "seed": options.seed,
+            "started_at": record.started_at.isoformat(timespec="seconds").replace("+00:00", "Z"),
+            "duration_s": round(record.duration_s, 3),
+            "allow_motion": options.allow_motion,
+            "velocity_percent": options.velocity_percent,
+            "examples": options.examples,
+            "select": record.select,
+            "baseline": record.baseline,
+            "complete": record.complete,
+            "interrupted": record.interrupted,
+            "exit_code": record.exit_code(),
+        },
+        "target": {
+            "host": target.host,
+            "control_port": target.control_port,
+            "monitor_port": target.monitor_port,
+            "stimulus_port": target.stimulus_port,
+            "banner": target.banner,
+            "firmware": target.firmware,
+            "emulated": target.emulated,
+        },
+        "summary": summary,
+        "cases": [_case_entry(result) for result in record.results],
+        "coverage": coverage(record),
+        "error": record.error,
+    }
+
+
+def write_report_json(record: RunRecord, path: Path) -> dict[str, Any]:
+    """Write report.json atomically (a reader never sees half a file); return the document."""
+    document = build_report(record)
+    _write_atomically(path, json.dumps(document, indent=2, ensure_ascii=False) + "\n")
+    return document
+
+
+def _write_atomically(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as stream:
+            stream.write(text)
+        os.replace(temporary, path)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise

@@ -1,0 +1,52 @@
+"""Writes the report directory: report.json and junit.xml after every case, capture.pcap at the end.
+
+Writing after every case means that a run the endpoint kills, or a person stops, still leaves a report
+of everything done so far; the final write (in a ``finally``) completes it.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from conformance.engine import Case, CaseResult, RunRecord
+from conformance.engine._channels import describe_error
+from conformance.reporting._json import write_report_json
+from conformance.reporting._junit import write_junit
+from conformance.reporting._pcap import write_pcap
+
+REPORT_JSON = "report.json"
+JUNIT_XML = "junit.xml"
+CAPTURE_PCAP = "capture.pcap"
+
+
+class ReportWriter:
+    """A run listener that keeps ``report_dir`` up to date."""
+
+    def __init__(self, report_dir: Path) -> None:
+        self.report_dir = report_dir
+
+    @property
+    def report_path(self) -> Path:
+        return self.report_dir / REPORT_JSON
+
+    def run_started(self, run: RunRecord) -> None:
+        self.write(run, final=False)
+
+    def case_started(self, run: RunRecord, case: Case, index: int) -> None:
+        pass
+
+    def case_finished(self, run: RunRecord, result: CaseResult, index: int) -> None:
+        self.write(run, final=False)
+
+    def run_finished(self, run: RunRecord) -> None:
+        pass
+
+    def write(self, run: RunRecord, *, final: bool) -> None:
+        write_report_json(run, self.report_dir / REPORT_JSON)
+        write_junit(run, self.report_dir / JUNIT_XML)
+        if final:
+            try:
+                write_pcap(tuple(run.recorder.entries), self.report_dir / CAPTURE_PCAP)
+            except ImportError as error:  # scapy missing: the report must still be complete otherwise
+                sys.stderr.write(f"meca-conformance: capture.pcap not written: {describe_error(error)}\n")
