@@ -1,0 +1,81 @@
+"""The registry of checks, the selection expressions, open rules as notes, and offline re-judging."""
+
+from __future__ import annotations
+
+import pytest
+
+from conformance.checks import (
+    Deviation,
+    Note,
+    observe_stream,
+    registered_checks,
+    select_checks,
+    soften_open,
+)
+from conformance.spec import Requirement
+
+REQUIRED_CHECKS = {
+    "reply_code_documented",
+    "payload_conforms",
+    "message_grammar",
+    "message_framing",
+    "no_blanks_on_monitoring_port",
+    "sent_on_documented_port",
+    "status_after_command",
+    "invalid_argument_rejected",
+    "unknown_command_rejected",
+    "syntax_error_rejected",
+    "precondition_refusal",
+    "monitoring_period_conformance",
+    "periodic_set_conformance",
+    "end_of_cycle_last",
+    "timestamps_monotonic",
+    "checkpoint_reported",
+    "eob_eom_conformance",
+    "error_mode_entered",
+    "refused_in_error_mode",
+    "sequence_step_conformance",
+}
+
+
+def test_every_required_check_is_registered_with_its_property() -> None:
+    checks = registered_checks()
+    assert REQUIRED_CHECKS <= set(checks)
+    for check in checks.values():
+        assert check.property and check.function.__name__ == check.name
+
+
+def test_a_selection_picks_names_and_globs_and_removes_exclusions() -> None:
+    assert select_checks("payload_conforms") == {"payload_conforms"}
+    assert "end_of_cycle_last" not in select_checks("-end_of_cycle_last")
+    assert select_checks("monitoring_*,-monitoring_period_conformance") == set()
+    assert select_checks(None) == set(registered_checks())
+
+
+def test_an_unknown_check_name_is_a_usage_error() -> None:
+    with pytest.raises(KeyError):
+        select_checks("no_such_check")
+
+
+def test_a_deviation_on_an_open_rule_becomes_a_note() -> None:
+    requirements = {
+        "PROTO-MAX-LENGTH": Requirement("PROTO-MAX-LENGTH", "3.2.1", "t", "open", "protocol.yaml"),
+        "PROTO-BANNER": Requirement("PROTO-BANNER", "3.2.2", "t", "must", "protocol.yaml"),
+    }
+    findings = soften_open(
+        [
+            Deviation("PROTO-MAX-LENGTH", "x", "[3003]", "no reply", "m"),
+            Deviation("PROTO-BANNER", "x", "[3000]", "nothing", "m"),
+        ],
+        requirements,
+    )
+    assert [type(f) for f in findings] == [Note, Deviation]
+    assert findings[1].section == "3.2.2"
+
+
+def test_a_recorded_stream_is_split_into_messages_for_offline_judging() -> None:
+    observed = observe_stream(
+        [(1.0, b"[3000][Connected]\x00[2007][0,0"), (2.0, b",0,0,0,1,1]\x00")], "monitor"
+    )
+    assert [o.message.code for o in observed if o.message] == [3000, 2007]
+    assert observed[1].port == "monitoring" and observed[1].time == 2.0
