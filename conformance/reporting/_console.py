@@ -68,20 +68,20 @@ def summary_text(record: RunRecord, report_dir: Path | None = None) -> str:
     if deviating:
         lines.append("")
         lines.append("deviations:")
-        header = ["case", "requirement", "section", "expected / observed"]
-        widths = [28, 24, 14, _WIDTH - 28 - 24 - 14 - 6]
-        lines.append(_row(header, widths))
+        widths = [30, 28, _WIDTH - 30 - 28 - 4]
+        lines.append(_row(["case", "requirement", "section"], widths))
         lines.append(_row(["-" * w for w in widths], widths))
         for result in deviating:
             for deviation, known in zip(result.deviations, result.expected, strict=True):
-                mark = " (expected)" if known else ""
-                first = f"expected: {deviation.expected}"
-                second = f"observed: {deviation.observed}"
-                wrapped = textwrap.wrap(first, widths[3]) + textwrap.wrap(second, widths[3])
-                cells = [result.case_id[:28], deviation.requirement[:24] + mark, deviation.section[:14]]
-                lines.append(_row([*cells, wrapped[0] if wrapped else ""], widths))
-                for more in wrapped[1:]:
-                    lines.append(_row(["", "", "", more], widths))
+                requirement = deviation.requirement + (" (expected)" if known else "")
+                lines.append(_row([result.case_id, requirement, deviation.section], widths))
+                for label, text in (
+                    ("expected", deviation.expected),
+                    ("observed", deviation.observed),
+                    ("why", deviation.message),
+                ):
+                    wrapped = textwrap.wrap(f"{label}: {text}", _WIDTH - 4, subsequent_indent="    ")
+                    lines.extend(f"    {line}" for line in wrapped)
     errors = [r for r in record.results if r.outcome is Outcome.ERROR]
     if errors:
         lines.append("")
