@@ -1,0 +1,489 @@
+"""The cross-checks: rules that a JSON Schema cannot state because they span entries or files.
+
+Each rule is a function from the loaded parts to problems, registered under its name in ``CHECKS`` (the
+names are the keys of ``_problems.RULES``). They run on lists, before the entries are put in mappings,
+so that a duplicate is still there to be reported.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Callable, Iterator, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from conformance.spec._model import (
+    ArgSpec,
+    CodeSpec,
+    CommandSpec,
+    Erratum,
+    PayloadModel,
+    ProtocolSpec,
+    RobotProfile,
+    SequenceSpec,
+    command_name_of,
+)
+from conformance.spec._problems import Problem
+from conformance.spec._vocabulary import SAFETY_SECTIONS, STIMULUS_COMMANDS
+
+CODES = "codes.yaml"
+COMMANDS = "commands.yaml"
+SAFETY = "safety.yaml"
+PROTOCOL = "protocol.yaml"
+ERRATA = "errata.yaml"
+
+
+@dataclass(frozen=True)
+class SpecParts:
+    """Every file of a spec directory, built, in file order; ``raw`` is the YAML data per file."""
+
+    codes: tuple[CodeSpec, ...]
+    commands: tuple[CommandSpec, ...]
+    sequences: tuple[SequenceSpec, ...]
+    protocol: ProtocolSpec
+    errata: tuple[Erratum, ...]
+    robots: Mapping[str, RobotProfile]  # model -> profile
+    raw: Mapping[str, Any]  # file name relative to the spec directory -> loaded YAML
+
+    def requirement_ids(self) -> Iterator[tuple[str, str]]:
+        """(id, file) of every requirement, in file order."""
+        for code in self.codes:
+            yield code.id, CODES
+        for command in self.commands:
+            yield command.id, COMMANDS
+        for sequence in self.sequences:
+            yield sequence.id, SAFETY
+        for rule in self.protocol.rules:
+            yield rule.id, PROTOCOL
+        for erratum in self.errata:
+            yield erratum.id, ERRATA
+
+
+Check = Callable[[SpecParts], Iterator[Problem]]
+CHECKS: dict[str, Check] = {}
+
+
+def _rule(name: str) -> Callable[[Check], Check]:
+    def register(check: Check) -> Check:
+        CHECKS[name] = check
+        return check
+
+    return register
+
+
+@_rule("unique-ids")
+def _unique_ids(parts: SpecParts) -> Iterator[Problem]:
+    # A requirement id is the stable key of reports and baselines (docs/contracts.md): it must name one
+    # entry only, across all files.
+    first_file: dict[str, str] = {}
+    for requirement_id, file in parts.requirement_ids():
+        if requirement_id in first_file:
+            other = first_file[requirement_id]
+            where = "earlier in this file" if other == file else f"in {other}"
+            yield Problem(file, requirement_id, "unique-ids", f"id {requirement_id} is already used {where}")
+        else:
+            first_file[requirement_id] = file
+
+
+@_rule("unique-names")
+def _unique_names(parts: SpecParts) -> Iterator[Problem]:
+    # The chapter does not say whether names are case-sensitive (facts T11), so two entries that differ
+    # only in case could not be told apart by a robot that ignores case.
+    seen: dict[str, str] = {}
+    for command in parts.commands:
+        folded = command.name.casefold()
+        if folded in seen:
+            other = seen[folded]
+            detail = "twice" if other == command.name else f"as {other} already (names differ only in case)"
+            yield Problem(COMMANDS, command.id, "unique-names", f"command {command.name} is listed {detail}")
+        else:
+            seen[folded] = command.name
+
+
+@_rule("unique-codes")
+def _unique_codes(parts: SpecParts) -> Iterator[Problem]:
+    seen: set[int] = set()
+    for code in parts.codes:
+        if code.code in seen:
+            yield Problem(CODES, code.id, "unique-codes", f"code {code.code} is listed twice")
+        seen.add(code.code)
+
+
+@_rule("id-format")
+def _id_format(parts: SpecParts) -> Iterator[Problem]:
+    for code in parts.codes:
+        if code.id != f"CODE-{code.code}":
+            yield Problem(CODES, code.id, "id-format", f"the id of code {code.code} must be CODE-{code.code}")
+    for command in parts.commands:
+        if command.id != f"CMD-{command.name}":
+            yield Problem(
+                COMMANDS, command.id, "id-format", f"the id of {command.name} must be CMD-{command.name}"
+            )
+
+
+@_rule("spec-version")
+def _spec_version(parts: SpecParts) -> Iterator[Problem]:
+    reference = parts.raw.get(CODES, {}).get("spec_version")
+    for file, document in parts.raw.items():
+        version = document.get("spec_version") if isinstance(document, dict) else None
+        if version is not None and reference is not None and version != reference:
+            yield Problem(
+                file,
+                "spec_version",
+                "spec-version",
+                f"spec_version {version} differs from {CODES}'s {reference}",
+            )
+
+
+@_rule("code-exists")
+def _code_exists(parts: SpecParts) -> Iterator[Problem]:
+    known = {code.code for code in parts.codes}
+    for command in parts.commands:
+        by_arg = tuple(
+            code for by_value in command.replies_by_arg.values() for v in by_value.values() for code in v
+        )
+        range_errors = tuple(arg.range_error for arg in command.args if arg.range_error is not None)
+        for key, codes in (
+            ("replies", command.replies),
+            ("errors", command.errors),
+            ("other_robot_replies", command.other_robot_replies),
+            ("emits", command.emits),
+            ("replies_by_arg", by_arg),
+            ("range_error", range_errors),
+        ):
+            for number in codes:
+                if number not in known:
+                    yield Problem(COMMANDS, command.id, "code-exists", f"{key}: {number} is not in {CODES}")
+    for sequence in parts.sequences:
+        for where, step in _steps(sequence):
+            expected = step.expect.messages if step.expect is not None else ()
+            for message in expected:
+                if message.code not in known:
+                    yield Problem(
+                        SAFETY,
+                        sequence.id,
+                        "code-exists",
+                        f"{where} expect: {message.code} is not in {CODES}",
+                    )
+            for refusal in step.refused:
+                if refusal.code not in known:
+                    yield Problem(
+                        SAFETY,
+                        sequence.id,
+                        "code-exists",
+                        f"{where} refused: {refusal.code} is not in {CODES}",
+                    )
+    for code in parts.codes:
+        for reading in code.readings:
+            if reading.code is not None and reading.code not in known:
+                yield Problem(
+                    CODES,
+                    code.id,
+                    "code-exists",
+                    f"reading {reading.source!r}: {reading.code} is not in {CODES}",
+                )
+
+
+@_rule("command-exists")
+def _command_exists(parts: SpecParts) -> Iterator[Problem]:
+    known = {command.name for command in parts.commands}
+
+    def missing(name: str) -> bool:
+        return command_name_of(name) not in known
+
+    for code in parts.codes:
+        for name in code.commands:
+            if missing(name):
+                yield Problem(CODES, code.id, "command-exists", f"commands: {name} is not in {COMMANDS}")
+        for reading in code.readings:
+            for name in reading.commands:
+                if missing(name):
+                    yield Problem(
+                        CODES,
+                        code.id,
+                        "command-exists",
+                        f"reading {reading.source!r}: {name} is not in {COMMANDS}",
+                    )
+    for command in parts.commands:
+        if command.readback is not None and missing(command.readback):
+            yield Problem(
+                COMMANDS, command.id, "command-exists", f"readback: {command.readback} is not in {COMMANDS}"
+            )
+    for sequence in parts.sequences:
+        for where, step in _steps(sequence):
+            sent = [step.send] if step.send is not None else []
+            sent += [refusal.send for refusal in step.refused]
+            for text in sent:
+                if missing(text):
+                    yield Problem(
+                        SAFETY,
+                        sequence.id,
+                        "command-exists",
+                        f"{where}: {command_name_of(text)} (in {text!r}) is not in {COMMANDS}",
+                    )
+
+
+@_rule("errata-exists")
+def _errata_exists(parts: SpecParts) -> Iterator[Problem]:
+    # Every key named `errata` or `*_errata`, in any file, refers to errata.yaml entries (protocol.yaml
+    # has e.g. framing.max_command_length_errata); walking the raw data finds them all.
+    known = {erratum.id for erratum in parts.errata}
+    for file, document in parts.raw.items():
+        for entry, key, reference in _errata_references(document, "-"):
+            if reference not in known:
+                yield Problem(file, entry, "errata-exists", f"{key}: {reference} is not in {ERRATA}")
+
+
+@_rule("affects-exists")
+def _affects_exists(parts: SpecParts) -> Iterator[Problem]:
+    known = {requirement_id for requirement_id, _ in parts.requirement_ids()}
+    for erratum in parts.errata:
+        for requirement_id in erratum.affects:
+            if requirement_id not in known:
+                yield Problem(
+                    ERRATA, erratum.id, "affects-exists", f"affects: {requirement_id} is no requirement id"
+                )
+
+
+def _profile_keys(arg: ArgSpec) -> Iterator[str]:
+    if arg.profile is not None:
+        yield arg.profile
+    if arg.profile_by is not None:
+        yield from arg.profile_by.values()
+
+
+@_rule("profile-ref")
+def _profile_ref(parts: SpecParts) -> Iterator[Problem]:
+    for command in parts.commands:
+        for arg in command.args:
+            for key in _profile_keys(arg):
+                for model in command.robots:
+                    message = _unresolved(parts.robots.get(model), model, key)
+                    if message is not None:
+                        yield Problem(COMMANDS, command.id, "profile-ref", f"arg {arg.name}: {message}")
+
+
+def _unresolved(robot: RobotProfile | None, model: str, key: str) -> str | None:
+    if robot is None:
+        return f"profile {key} needs robots/{model}.yaml, which is missing"
+    if robot.node(key) is None:
+        return f"profile {key} is not in {robot.source_file}"
+    if robot.lookup(key) is None:
+        return f"profile {key} in {robot.source_file} is not a range (no min, max or values)"
+    return None
+
+
+@_rule("range-agrees-with-profile")
+def _range_agrees(parts: SpecParts) -> Iterator[Problem]:
+    # A literal bound next to a profile key is a second copy of one fact; if they differ, one is wrong.
+    for command in parts.commands:
+        for arg in command.args:
+            if arg.profile is None:
+                continue
+            for model in command.robots:
+                robot = parts.robots.get(model)
+                limits = robot.lookup(arg.profile) if robot is not None else None
+                if robot is None or limits is None:
+                    continue  # reported by profile-ref
+                where = f"{robot.source_file} {arg.profile}"
+                for bound, literal, profiled in (("min", arg.min, limits.min), ("max", arg.max, limits.max)):
+                    if literal is None or profiled is None or math.isclose(literal, profiled, abs_tol=1e-9):
+                        continue
+                    yield Problem(
+                        COMMANDS,
+                        command.id,
+                        "range-agrees-with-profile",
+                        f"arg {arg.name}: {bound} {literal:g} but {where}.{bound} is {profiled:g}",
+                    )
+                if (
+                    arg.values is not None
+                    and limits.values is not None
+                    and set(arg.values) != set(limits.values)
+                ):
+                    yield Problem(
+                        COMMANDS,
+                        command.id,
+                        "range-agrees-with-profile",
+                        f"arg {arg.name}: values {list(arg.values)} but {where}.values is "
+                        f"{list(limits.values)}",
+                    )
+
+
+@_rule("chapter-commands-covered")
+def _chapter_commands(parts: SpecParts) -> Iterator[Problem]:
+    # The chapter text is not shipped, so protocol.yaml keeps the list of the command names it mentions.
+    chapter = parts.protocol.chapter_commands
+    if chapter is None:
+        yield Problem(
+            PROTOCOL,
+            "chapter_commands",
+            "chapter-commands-covered",
+            "key missing: list every command name the TCP/IP communication chapter mentions",
+        )
+        return
+    by_name = {command.name: command for command in parts.commands}
+    folded = {command.name.casefold(): command for command in parts.commands}
+    covered: set[str] = set()
+    for item in chapter:
+        # The chapter writes GetTRF where the command page says GetTrf (ERRATA I-48); the case
+        # sensitivity of names is not stated, so a match that differs only in case counts.
+        command = by_name.get(item.command) or folded.get(item.command.casefold())
+        if command is None:
+            yield Problem(
+                PROTOCOL,
+                item.name,
+                "chapter-commands-covered",
+                f"the chapter names {item.command}: not in {COMMANDS}",
+            )
+            continue
+        covered.add(command.name)
+        if command.chapter_section is None:
+            yield Problem(
+                COMMANDS,
+                command.id,
+                "chapter-commands-covered",
+                f"the chapter names {item.name} (protocol.yaml chapter_commands): chapter_section missing",
+            )
+    for command in parts.commands:
+        if command.chapter_section is not None and command.name not in covered:
+            yield Problem(
+                COMMANDS,
+                command.id,
+                "chapter-commands-covered",
+                f"chapter_section {command.chapter_section}, but not in protocol.yaml chapter_commands",
+            )
+
+
+_LEADING_SECTION = re.compile(r"3(?:\.[0-9]+)+")
+
+
+def leading_section(section: str) -> str | None:
+    """The chapter section a ``section:`` value starts with (``"3.3.6; RC › …"`` -> ``"3.3.6"``)."""
+    match = _LEADING_SECTION.match(section.strip())
+    return match.group(0) if match else None
+
+
+@_rule("chapter-sections-covered")
+def _chapter_sections(parts: SpecParts) -> Iterator[Problem]:
+    covered = {leading_section(sequence.section) for sequence in parts.sequences}
+    for section in SAFETY_SECTIONS:
+        if section not in covered:
+            yield Problem(
+                SAFETY, section, "chapter-sections-covered", f"no sequence has section {section} (§{section})"
+            )
+
+
+@_rule("monitoring-flags")
+def _monitoring_flags(parts: SpecParts) -> Iterator[Problem]:
+    # §3.2.3: the chg, opt and prd columns belong to Table 3; a code outside it has no such column.
+    for code in parts.codes:
+        flags = {"chg": code.chg, "opt": code.opt, "prd": code.prd}
+        if code.is_monitoring:
+            absent = [name for name, value in flags.items() if value is None]
+            if absent:
+                yield Problem(
+                    CODES,
+                    code.id,
+                    "monitoring-flags",
+                    f"in Table 3 (monitoring) but {', '.join(absent)} missing",
+                )
+        else:
+            present = [name for name, value in flags.items() if value is not None]
+            if present:
+                yield Problem(
+                    CODES,
+                    code.id,
+                    "monitoring-flags",
+                    f"not in Table 3 (monitoring) but has {', '.join(present)}",
+                )
+
+
+@_rule("payload-shape")
+def _payload_shape(parts: SpecParts) -> Iterator[Problem]:
+    for code in parts.codes:
+        for message in _payload_problems(code.payload, strict=True):
+            yield Problem(CODES, code.id, "payload-shape", f"payload: {message}")
+        for reading in code.readings:
+            if reading.payload is not None:
+                for message in _payload_problems(reading.payload, strict=False):
+                    yield Problem(CODES, code.id, "payload-shape", f"reading {reading.source!r}: {message}")
+
+
+def _payload_problems(payload: PayloadModel, *, strict: bool) -> Iterator[str]:
+    if payload.text is not None:
+        return
+    # A reading may give only the fields as printed (e.g. Table 3's "d3 θ4"); types are optional there.
+    if (strict or payload.types) and len(payload.types) != len(payload.fields):
+        yield f"{len(payload.types)} types for {len(payload.fields)} fields"
+    if len(set(payload.fields)) != len(payload.fields):
+        repeated = sorted({name for name in payload.fields if payload.fields.count(name) > 1})
+        yield f"field names repeated: {', '.join(repeated)}"
+    for name in payload.values:
+        if name not in payload.fields:
+            yield f"values: {name} is not a field"
+    if payload.min_count and not payload.repeat:
+        yield "min_count without repeat: true"
+
+
+@_rule("stimulus-known")
+def _stimulus_known(parts: SpecParts) -> Iterator[Problem]:
+    for sequence in parts.sequences:
+        for where, step in _steps(sequence):
+            if step.stimulus is not None and step.stimulus.split()[0] not in STIMULUS_COMMANDS:
+                yield Problem(
+                    SAFETY,
+                    sequence.id,
+                    "stimulus-known",
+                    f"{where}: {step.stimulus!r} is not one of {', '.join(STIMULUS_COMMANDS)}",
+                )
+
+
+@_rule("needs-declared")
+def _needs_declared(parts: SpecParts) -> Iterator[Problem]:
+    # The engine skips a sequence whose needs the run cannot meet (no stimulus port): an undeclared
+    # stimulus would make the case fail instead of being skipped with its reason.
+    for sequence in parts.sequences:
+        needs = set(sequence.needs)
+        for where, step in _steps(sequence):
+            if step.stimulus is None:
+                continue
+            word = step.stimulus.split()[0]
+            if "stimulus" not in needs and f"stimulus:{word}" not in needs:
+                yield Problem(
+                    SAFETY,
+                    sequence.id,
+                    "needs-declared",
+                    f"{where} uses stimulus {word!r}: needs lacks stimulus:{word}",
+                )
+
+
+def _steps(sequence: SequenceSpec) -> Iterator[tuple[str, Any]]:
+    for part in ("setup", "steps", "recovery"):
+        for index, step in enumerate(getattr(sequence, part)):
+            yield f"{part}[{index}]", step
+
+
+def _errata_references(node: Any, entry: str) -> Iterator[tuple[str, str, str]]:
+    if isinstance(node, dict):
+        label = node.get("id") if isinstance(node.get("id"), str) else None
+        entry = label or entry
+        for key, value in node.items():
+            if isinstance(key, str) and (key == "errata" or key.endswith("_errata")):
+                references = value if isinstance(value, list) else [value]
+                for reference in references:
+                    if isinstance(reference, str):
+                        yield entry, key, reference
+            else:
+                # At the top of a file the section key (e.g. framing) is the best name for the entry.
+                yield from _errata_references(value, str(key) if entry == "-" else entry)
+    elif isinstance(node, list):
+        for item in node:
+            yield from _errata_references(item, entry)
+
+
+def run_checks(parts: SpecParts) -> list[Problem]:
+    problems: list[Problem] = []
+    for check in CHECKS.values():
+        problems.extend(check(parts))
+    return problems
