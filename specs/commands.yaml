@@ -25,9 +25,10 @@
 #   constraints     relations between arguments, as text.
 # Conventions: requires [activated, not-in-error] = the page's "ready for motion" restriction (errors
 # [1005], [1011]); [activated] = activated only ([1005]); [deactivated] = DEACT ([1026], Table 1);
-# [any] = any robot state. Every command with arguments may answer [1003] (Table 1). Queued commands have
-# no success reply (replies: [], §3.2.2). A command that lists no error code for an unmet requirement
-# has `requires` in open_keys (the code is not stated).
+# [any] = any robot state. Where an erratum leaves two reply codes (GetWrf, GetPStop2Cfg, GetOperationMode),
+# `replies` lists both and the first is the reading errata.yaml chooses. Every command with arguments
+# may answer [1003] (Table 1). Queued commands have no success reply (replies: [], §3.2.2). A command
+# that lists no error code for an unmet requirement has `requires` in open_keys (the code is not stated).
 spec_version: "1.0.0"
 commands:
 
@@ -1069,6 +1070,7 @@ commands:
     requires: [any]
     robots: [meca500]
     other_robot_replies: [2002]
+    open: true
     errata: [ERRATA-I-52]
     example: "Home()"
     notes: "Effective only on the Meca500 (the MCS500 has absolute encoders and needs no homing). The vendor client sends Home to every model and an MCS500 accepts it with [2002][Homing done.] (interop), so other_robot_replies is [2002]."
@@ -1875,13 +1877,13 @@ commands:
     args: []
     variadic: false
     persistence: none
-    replies: [2178, 2179]
+    replies: [2179, 2178]
     errors: []
     requires: [any]
     robots: [mcs500]
     errata: [ERRATA-I-3, ERRATA-P-5]
     example: "GetPStop2Cfg()"
-    notes: "Page: [2178][l]; Table 2: [2179][l] (ERRATA-I-3); the vendor client expects 2179. l is 2 or 3."
+    notes: "Table 2: [2179][l]; the page: [2178][l], also SetPStop2Cfg's reply (ERRATA-I-3); the vendor client expects 2179. l is 2 or 3."
 
   - name: GetPayload
     id: CMD-GetPayload
@@ -2143,13 +2145,13 @@ commands:
     args: []
     variadic: false
     persistence: none
-    replies: [2076, 2176]
+    replies: [2176, 2076]
     errors: []
     requires: [any]
     robots: [mcs500]
     errata: [ERRATA-I-4, ERRATA-P-5]
     example: "GetOperationMode()"
-    notes: "Page: [2076][m]; Table 2: [2176][m] (ERRATA-I-4); the vendor client expects 2176. m: 0 locked, 1 automatic, 2 manual (key switch on the power supply)."
+    notes: "Table 2: [2176][m]; the page: [2076][m] (ERRATA-I-4); the vendor client expects 2176. m: 0 locked, 1 automatic, 2 manual (key switch on the power supply)."
 
   - name: GetRtAccelerometer
     id: CMD-GetRtAccelerometer

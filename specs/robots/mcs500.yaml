@@ -120,9 +120,7 @@ monitoring:
 
 # Work zone and collision supervision (WZ pp. 290-301): factory values, persistent.
 work_zone:
-  limits:
-    min: -10000
-    max: 10000
+  limits:                       # factory box ±10,000 mm on x, y, z (BRF); the arguments' range is not stated
     unit: mm
     default: {xmin: -10000, ymin: -10000, zmin: -10000, xmax: 10000, ymax: 10000, zmax: 10000}
   cfg:
