@@ -1,0 +1,264 @@
+"""pytest plugin: the conformance suite as pytest items, one per case (item name = case id).
+
+Run it as ``pytest --pyargs conformance.suite [--target HOST ...]``. The plugin is registered through
+the ``pytest11`` entry point but stays out of the way: it only collects when pytest is pointed at the
+suite package (``--conformance-suite`` names another package with a ``collect_cases(specs)``), so a
+project's own ``pytest`` run is untouched. It composes with ``-k``, ``-m``, ``-x`` and ``--junitxml``.
+
+xdist: without ``--target`` every worker starts its own bundled emulator, which works. A robot accepts
+one control connection at a time, so with ``--target`` the plugin refuses more than one worker.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import importlib.util
+import time
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from conformance.engine import Case, CaseResult, Outcome, Profile, Runner, RunOptions, RunRecord, Target
+
+SUITE_PACKAGE = "conformance.suite"
+MARKERS = {
+    "connection": "connection rules of the control and monitoring ports (§3.1.1, §3.1.2)",
+    "command": "a command's replies, errors and arguments",
+    "code": "a reply or message code's payload",
+    "monitoring": "monitoring-port behaviour (§3.2.3)",
+    "motion": "moves the robot (skipped on a real target without --allow-motion)",
+    "safety": "safety-stop sequences (§3.3)",
+    "error_mode": "error mode entry and reset (§3.3.1)",
+}
+_STATE = pytest.StashKey["_PluginState"]()
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    group = parser.getgroup("meca-conformance", "Mecademic TCP/Text API conformance suite")
+    group.addoption(
+        "--target", default=None, metavar="HOST", help="robot or emulator (default: bundled emulator)"
+    )
+    group.addoption("--control-port", type=int, default=10000, metavar="N")
+    group.addoption("--monitor-port", type=int, default=10001, metavar="N")
+    group.addoption("--stimulus-port", type=int, default=None, metavar="N")
+    group.addoption("--allow-motion", action="store_true", help="allow motion commands on a real target")
+    group.addoption("--conformance-profile", choices=["quick", "standard", "thorough"], default="standard")
+    group.addoption("--conformance-seed", type=int, default=0, metavar="N")
+    group.addoption("--conformance-velocity", type=float, default=None, metavar="PERCENT")
+    group.addoption("--conformance-baseline", default=None, metavar="FILE", help="known deviations (xfail)")
+    group.addoption(
+        "--conformance-report-dir",
+        default=None,
+        metavar="DIR",
+        help="also write report.json, junit.xml, pcap",
+    )
+    group.addoption("--conformance-specs", default=None, metavar="DIR", help="spec directory")
+    group.addoption(
+        "--conformance-suite",
+        default=SUITE_PACKAGE,
+        metavar="PACKAGE",
+        help="the package collected as the suite (its collect_cases(specs) gives the cases)",
+    )
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    for name, text in MARKERS.items():
+        config.addinivalue_line("markers", f"{name}: {text}")
+    workers = config.getoption("numprocesses", default=None)
+    if config.getoption("target") is not None and workers not in (None, 0, 1):
+        raise pytest.UsageError(
+            "a robot accepts one control connection: run the conformance suite against --target with one "
+            "xdist worker (-n 0 or -n 1)"
+        )
+
+
+def _suite_directory(config: pytest.Config) -> Path | None:
+    name = str(config.getoption("conformance_suite"))
+    try:
+        spec = importlib.util.find_spec(name)
+    except (ImportError, ValueError):
+        return None
+    if spec is None or not spec.submodule_search_locations:
+        return None
+    return Path(next(iter(spec.submodule_search_locations))).resolve()
+
+
+def pytest_collect_directory(path: Path, parent: pytest.Collector) -> pytest.Collector | None:
+    directory = _suite_directory(parent.config)
+    if directory is not None and path.resolve() == directory:
+        suite: pytest.Collector = ConformanceSuite.from_parent(parent, path=path)
+        return suite
+    return None
+
+
+class ConformanceSuite(pytest.Directory):
+    """The suite package: its items are the cases of ``collect_cases(specs)``, not its files."""
+
+    def collect(self) -> Iterator[pytest.Item]:
+        state = _state(self.config)
+        for case in state.cases:
+            yield ConformanceItem.from_parent(self, name=case.id, case=case)
+
+
+class CaseFailed(Exception):
+    """A deviation or an error of a case, shown as the case's report (not a Python traceback)."""
+
+
+class ConformanceItem(pytest.Item):
+    def __init__(self, *, case: Case, **kwargs: Any) -> None:
+        super().__init__(**kwargs)
+        self.case = case
+        for marker in sorted(case.markers):
+            self.add_marker(marker.replace("-", "_"))
+        for requirement in case.requirements:
+            self.extra_keyword_matches.add(requirement)
+
+    def runtest(self) -> None:
+        result = _state(self.config).run(self.case)
+        self.user_properties.append(("outcome", result.outcome.value))
+        for requirement in result.requirements:
+            self.user_properties.append(("requirement", requirement))
+        if result.outcome is Outcome.SKIPPED:
+            pytest.skip(result.reason)
+        if result.outcome is Outcome.EXPECTED_DEVIATION:
+            pytest.xfail("expected deviation (baseline): " + "; ".join(_deviation_lines(result)))
+        if result.outcome is Outcome.DEVIATION:
+            raise CaseFailed("\n".join(["deviation:", *_deviation_lines(result)]))
+        if result.outcome is Outcome.ERROR:
+            raise CaseFailed("\n".join(part for part in (f"error: {result.reason}", result.detail) if part))
+        if result.outcome is Outcome.INFORMATIONAL:
+            notes = [
+                f"{n.requirement} ({n.section}): {n.message}; observed: {n.observed}" for n in result.notes
+            ]
+            self.add_report_section("call", "informational", "\n".join(notes))
+
+    def repr_failure(self, excinfo: pytest.ExceptionInfo[BaseException], style: Any = None) -> str:
+        if isinstance(excinfo.value, CaseFailed):
+            return str(excinfo.value)
+        return str(super().repr_failure(excinfo))
+
+    def reportinfo(self) -> tuple[Path, int | None, str]:
+        return self.path, None, f"{self.case.id}: {self.case.title}"
+
+
+def _deviation_lines(result: CaseResult) -> list[str]:
+    return [
+        f"{d.requirement} ({d.section}): {d.message}; expected {d.expected}; observed {d.observed}"
+        for d in result.deviations
+    ]
+
+
+class _PluginState:
+    """The run behind the items: specs and cases at collection, target and runner at the first item."""
+
+    def __init__(self, config: pytest.Config) -> None:
+        self.config = config
+        self._cases: list[Case] | None = None
+        self._specs: Any = None
+        self._stack = contextlib.ExitStack()
+        self._runner: Runner | None = None
+        self.record: RunRecord | None = None
+
+    @property
+    def specs(self) -> Any:
+        if self._specs is None:
+            from conformance.spec import SpecError, load_specs
+
+            specs_dir = self.config.getoption("conformance_specs")
+            try:
+                self._specs = load_specs(Path(specs_dir) if specs_dir else None)
+            except SpecError as error:
+                raise pytest.UsageError(f"meca-conformance: the specs do not load: {error}") from None
+        return self._specs
+
+    @property
+    def cases(self) -> list[Case]:
+        if self._cases is None:
+            module = importlib.import_module(str(self.config.getoption("conformance_suite")))
+            self._cases = list(module.collect_cases(self.specs))
+        return self._cases
+
+    def _target(self) -> Target:
+        host = self.config.getoption("target")
+        if host is None:
+            from conformance.engine._main import _bundled_emulator
+
+            return self._stack.enter_context(_bundled_emulator())
+        return Target(
+            host=str(host),
+            control_port=int(self.config.getoption("control_port")),
+            monitor_port=int(self.config.getoption("monitor_port")),
+            stimulus_port=self.config.getoption("stimulus_port"),
+            emulated=False,
+        )
+
+    def _start(self) -> Runner:
+        from conformance.engine import TransportChannelFactory, load_baseline
+        from conformance.engine._options import (
+            DEFAULT_EMULATOR_VELOCITY_PERCENT,
+            DEFAULT_REAL_VELOCITY_PERCENT,
+        )
+
+        target = self._target()
+        velocity = self.config.getoption("conformance_velocity")
+        if velocity is None:
+            velocity = DEFAULT_EMULATOR_VELOCITY_PERCENT if target.emulated else DEFAULT_REAL_VELOCITY_PERCENT
+        options = RunOptions(
+            allow_motion=bool(self.config.getoption("allow_motion")),
+            profile=Profile(self.config.getoption("conformance_profile")),
+            seed=int(self.config.getoption("conformance_seed")),
+            velocity_percent=float(velocity),
+        )
+        baseline_path = self.config.getoption("conformance_baseline")
+        runner = Runner(
+            specs=self.specs,
+            target=target,
+            options=options,
+            factory=TransportChannelFactory(target),
+            baseline=load_baseline(Path(baseline_path)) if baseline_path else None,
+        )
+        self.record = runner.new_record([])
+        unreachable = runner.connect()
+        if unreachable is not None:
+            self.record.error = f"cannot reach {target.host}:{target.control_port}: {unreachable}"
+        return runner
+
+    def run(self, case: Case) -> CaseResult:
+        if self._runner is None:
+            self._runner = self._start()
+        result = self._runner.run_case(case)
+        assert self.record is not None
+        self.record.cases.append(case)
+        self.record.results.append(result)
+        return result
+
+    def finish(self) -> None:
+        try:
+            if self._runner is not None and self.record is not None:
+                self._runner.close()
+                self.record.finished_monotonic = time.monotonic()
+                report_dir = self.config.getoption("conformance_report_dir")
+                if report_dir:
+                    from conformance.reporting import ReportWriter
+
+                    worker = getattr(self.config, "workerinput", {}).get("workerid")
+                    directory = Path(report_dir) / worker if worker else Path(report_dir)
+                    ReportWriter(directory).write(self.record, final=True)
+        finally:
+            self._stack.close()
+
+
+def _state(config: pytest.Config) -> _PluginState:
+    state = config.stash.get(_STATE, None)
+    if state is None:
+        state = _PluginState(config)
+        config.stash[_STATE] = state
+    return state
+
+
+def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
+    state = session.config.stash.get(_STATE, None)
+    if state is not None:
+        state.finish()

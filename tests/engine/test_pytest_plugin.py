@@ -1,0 +1,115 @@
+"""The pytest plugin: one item per case, outcomes mapped to pytest's, composes with -k and --junitxml."""
+
+from __future__ import annotations
+
+import importlib.metadata
+import os
+import subprocess
+import sys
+import textwrap
+import xml.etree.ElementTree as ElementTree
+from pathlib import Path
+
+from engine_fakes import FakeEndpoint
+
+REPO = Path(__file__).resolve().parents[2]
+ENGINE_TESTS = Path(__file__).resolve().parent
+
+FAKE_SUITE = '''
+"""A fake suite package: four cases, one of each pytest outcome."""
+from engine_fakes import case, crashes, moves_after_asking, status_deviates, status_passes
+
+def collect_cases(specs):
+    return [
+        case("CMD-GetStatusRobot", status_passes),
+        case("CMD-GetStatusRobot-2", status_deviates, markers=["command", "code"]),
+        case("CMD-MoveJoints", moves_after_asking, needs=["motion"], markers=["motion"]),
+        case("CODE-9999", crashes, markers=["code", "error-mode"]),
+    ]
+'''
+
+FAKE_CONFTEST = """
+import conformance.spec
+from engine_fakes import fake_specs
+
+conformance.spec.load_specs = lambda specs_dir=None: fake_specs()
+"""
+
+
+def _plugin_is_installed() -> bool:
+    return any(
+        ep.value == "conformance.pytest_plugin" for ep in importlib.metadata.entry_points(group="pytest11")
+    )
+
+
+def _run_pytest(tmp_path: Path, port: int, *extra: str) -> subprocess.CompletedProcess[str]:
+    (tmp_path / "fakesuite").mkdir(exist_ok=True)
+    (tmp_path / "fakesuite" / "__init__.py").write_text(textwrap.dedent(FAKE_SUITE))
+    (tmp_path / "conftest.py").write_text(textwrap.dedent(FAKE_CONFTEST))
+    environment = dict(os.environ)
+    environment["PYTHONPATH"] = os.pathsep.join([str(tmp_path), str(ENGINE_TESTS), str(REPO)])
+    plugin = [] if _plugin_is_installed() else ["-p", "conformance.pytest_plugin"]
+    command = [
+        sys.executable, "-m", "pytest", *plugin, "-p", "no:cacheprovider", "-p", "no:randomly",
+        "--conformance-suite", "fakesuite", "--pyargs", "fakesuite",
+        "--target", "127.0.0.1", "--control-port", str(port), "--monitor-port", str(port),
+        "-rA", *extra,
+    ]  # fmt: skip
+    return subprocess.run(
+        command, cwd=tmp_path, env=environment, capture_output=True, text=True, timeout=120, check=False
+    )
+
+
+def test_each_case_is_one_pytest_item_named_by_its_id(tmp_path: Path) -> None:
+    with FakeEndpoint() as endpoint:
+        completed = _run_pytest(tmp_path, endpoint.port, "--collect-only", "-q")
+    assert completed.returncode == 0, completed.stdout + completed.stderr
+    items = [line for line in completed.stdout.splitlines() if "::" in line]
+    assert [item.rsplit("::", 1)[1] for item in items] == [
+        "CMD-GetStatusRobot", "CMD-GetStatusRobot-2", "CMD-MoveJoints", "CODE-9999",
+    ]  # fmt: skip
+
+
+def test_outcomes_map_to_pass_fail_skip_and_junitxml(tmp_path: Path) -> None:
+    with FakeEndpoint() as endpoint:
+        completed = _run_pytest(
+            tmp_path, endpoint.port, f"--junitxml={tmp_path / 'junit.xml'}",
+            f"--conformance-report-dir={tmp_path / 'report'}",
+        )  # fmt: skip
+    output = completed.stdout + completed.stderr
+    assert completed.returncode == 1, output
+    assert "2 failed, 1 passed, 1 skipped" in output
+    assert "motion not allowed on a real target without --allow-motion" in output
+    assert "homing state set on a robot without homing" in output
+    suite = ElementTree.parse(tmp_path / "junit.xml").getroot().find("testsuite")
+    assert suite is not None
+    names = [testcase.get("name") for testcase in suite.iter("testcase")]
+    assert names == ["CMD-GetStatusRobot", "CMD-GetStatusRobot-2", "CMD-MoveJoints", "CODE-9999"]
+    assert (tmp_path / "report" / "report.json").exists()
+
+
+def test_keyword_and_marker_selection_compose_with_the_plugin(tmp_path: Path) -> None:
+    with FakeEndpoint() as endpoint:
+        by_keyword = _run_pytest(tmp_path, endpoint.port, "-k", "GetStatusRobot and not 2")
+        by_marker = _run_pytest(tmp_path, endpoint.port, "-m", "error_mode")
+    assert "1 passed, 3 deselected" in by_keyword.stdout, by_keyword.stdout
+    assert "1 failed, 3 deselected" in by_marker.stdout, by_marker.stdout
+
+
+def test_the_plugin_leaves_an_ordinary_test_run_alone(tmp_path: Path) -> None:
+    (tmp_path / "test_plain.py").write_text("def test_plain():\n    assert True\n")
+    environment = dict(os.environ, PYTHONPATH=os.pathsep.join([str(ENGINE_TESTS), str(REPO)]))
+    plugin = [] if _plugin_is_installed() else ["-p", "conformance.pytest_plugin"]
+    completed = subprocess.run(
+        [sys.executable, "-m", "pytest", *plugin, "-p", "no:cacheprovider", "-q", str(tmp_path)],
+        cwd=tmp_path, env=environment, capture_output=True, text=True, timeout=120, check=False,
+    )  # fmt: skip
+    assert completed.returncode == 0, completed.stdout + completed.stderr
+    assert "1 passed" in completed.stdout
+
+
+def test_xdist_with_several_workers_is_refused_against_a_real_target(tmp_path: Path) -> None:
+    with FakeEndpoint() as endpoint:
+        completed = _run_pytest(tmp_path, endpoint.port, "-n", "2")
+    assert completed.returncode != 0
+    assert "one control connection" in completed.stderr + completed.stdout
