@@ -17,6 +17,7 @@ setup(
     },
     package_data={
         "conformance": ["py.typed"],
+        "conformance.reporting": ["*.json"],
         "conformance._specs": ["*.yaml", "*.md"],
         "conformance._specs.robots": ["*.yaml"],
         "conformance._specs.schema": ["*.json"],
