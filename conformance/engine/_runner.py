@@ -327,23 +327,18 @@ class Runner:
                 try:
                     result = self.run_case(case)
                 except KeyboardInterrupt:
-                    run.interrupted = True
-                    run.error = run.error or "the run was interrupted (Ctrl-C)"
                     result = CaseResult(
-                        case.id,
-                        case.title,
-                        case.requirements,
-                        case.section,
-                        Outcome.ERROR,
-                        0.0,
-                        reason="the run was interrupted (Ctrl-C)",
-                        markers=case.markers,
-                    )
+                        case.id, case.title, case.requirements, case.section, Outcome.ERROR, 0.0,
+                        reason="the run was interrupted (Ctrl-C)", markers=case.markers,
+                    )  # fmt: skip
+                    run.results.append(result)
+                    raise
                 run.results.append(result)
                 for listener in self.listeners:
                     listener.case_finished(run, result, index)
-                if run.interrupted:
-                    break
+        except KeyboardInterrupt:
+            run.interrupted = True
+            run.error = run.error or "the run was interrupted (Ctrl-C)"
         finally:
             self.close()
             run.finished_monotonic = time.monotonic()
