@@ -1,0 +1,1540 @@
+"""Command handlers of the emulated MCS500: one ``cmd_<Name>`` method per command, one ``run_<Name>``
+per queued command (executed when the motion queue reaches it).
+
+Each handler cites the page of the programming manual it follows (facts reference §2). A mutant breaks
+one behaviour by overriding one of these methods in a subclass of :class:`Robot`.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Callable
+
+from conformance.emulator._catalog import CommandRule
+from conformance.emulator._kinematics import JointVector, Pose, compose, turn_configuration
+from conformance.emulator._motion import (
+    DEFAULT_MAX_CART_ANGULAR_ACCEL,
+    DEFAULT_MAX_CART_LINEAR_ACCEL,
+    CartesianSegment,
+    CartesianVelocitySegment,
+    HoldSegment,
+    JointSegment,
+    JointVelocitySegment,
+    TrapezoidProfile,
+    cartesian_move_profile,
+    joint_move_profile,
+    path_is_reachable,
+    shortest_rotation,
+)
+from conformance.emulator._robot import (
+    FALLBACK_DEFAULTS,
+    RESET_BUTTON_STOPS,
+    RESUME_MOTION_STOPS,
+    SAFETY_CODES,
+    ActiveSegment,
+    CommandRefused,
+    Invocation,
+    MotionFault,
+    QueuedCommand,
+    RobotCore,
+    Value,
+)
+from conformance.protocol import parse_float
+
+#: Data requests answered from a stored setting: getter → (setter, reply code). The code of
+#: commands.yaml (``replies``) wins where the manual's sources disagree (errata I-2, I-3, I-4).
+SETTING_GETTERS: dict[str, tuple[str, int]] = {
+    "GetJointVel": ("SetJointVel", 2152),
+    "GetJointAcc": ("SetJointAcc", 2153),
+    "GetJointVelLimit": ("SetJointVelLimit", 2169),
+    "GetCartLinVel": ("SetCartLinVel", 2154),
+    "GetCartAngVel": ("SetCartAngVel", 2155),
+    "GetCartAcc": ("SetCartAcc", 2156),
+    "GetBlending": ("SetBlending", 2150),
+    "GetVelTimeout": ("SetVelTimeout", 2151),
+    "GetMoveMode": ("SetMoveMode", 2189),
+    "GetMoveDuration": ("SetMoveDuration", 2191),
+    "GetMoveDurationCfg": ("SetMoveDurationCfg", 2190),
+    "GetMoveJumpHeight": ("SetMoveJumpHeight", 2174),
+    "GetMoveJumpApproachVel": ("SetMoveJumpApproachVel", 2175),
+    "GetPayload": ("SetPayload", 2192),
+    "GetTorqueLimits": ("SetTorqueLimits", 2161),
+    "GetTorqueLimitsCfg": ("SetTorqueLimitsCfg", 2160),
+    "GetTimeScaling": ("SetTimeScaling", 2015),
+    "GetPStop2Cfg": ("SetPStop2Cfg", 2179),
+    "GetSimModeCfg": ("SetSimModeCfg", 2187),
+    "GetCalibrationCfg": ("SetCalibrationCfg", 2171),
+    "GetEthernetIpEnabled": ("EnableEtherNetIp", 2073),
+    "GetProfinetEnabled": ("EnableProfinet", 2077),
+    "GetRobotName": ("SetRobotName", 2095),
+    "GetWorkZoneCfg": ("SetWorkZoneCfg", 2163),
+    "GetWorkZoneLimits": ("SetWorkZoneLimits", 2165),
+    "GetToolSphere": ("SetToolSphere", 2167),
+    "GetCollisionCfg": ("SetCollisionCfg", 2181),
+    "GetVacuumThreshold": ("SetVacuumThreshold", 2172),
+    "GetVacuumPurgeDuration": ("SetVacuumPurgeDuration", 2173),
+    "GetJointLimitsCfg": ("SetJointLimitsCfg", 2094),
+    "GetTrf": ("SetTrf", 2014),
+    "GetWrf": ("SetWrf", 2013),
+    "GetRecoveryMode": ("SetRecoveryMode", 2122),
+}
+#: Real-time data requests: command → code (RT chapter; Table 2).
+REALTIME_GETTERS: dict[str, int] = {
+    "GetRtTargetJointPos": 2200,
+    "GetRtTargetCartPos": 2201,
+    "GetRtTargetJointVel": 2202,
+    "GetRtTargetJointTorq": 2203,
+    "GetRtTargetCartVel": 2204,
+    "GetRtTargetConf": 2208,
+    "GetRtTargetConfTurn": 2209,
+    "GetRtJointPos": 2210,
+    "GetRtCartPos": 2211,
+    "GetRtJointVel": 2212,
+    "GetRtJointTorq": 2213,
+    "GetRtCartVel": 2214,
+    "GetRtConf": 2218,
+    "GetRtConfTurn": 2219,
+    "GetRtWrf": 2228,
+    "GetRtTrf": 2229,
+    "GetRtVacuumPressure": 2343,
+}
+#: Instantaneous setters answered with a fixed code: setter → (reply code, chg code on monitoring).
+SETTER_REPLIES: dict[str, tuple[int, int | None]] = {
+    "SetPStop2Cfg": (2178, None),
+    "SetSimModeCfg": (2188, None),
+    "SetWorkZoneCfg": (2164, 2163),
+    "SetWorkZoneLimits": (2166, 2165),
+    "SetToolSphere": (2168, 2167),
+    "SetCollisionCfg": (2180, 2181),
+    "SetRobotName": (2085, 2095),
+    "SetNetworkOptions": (2085, None),
+    "EnableEtherNetIp": (2085, None),
+    "EnableProfinet": (2085, None),
+}
+#: Data requests that need an activated robot (facts §2.4–2.5, precondition ACT), when the spec is silent.
+ACTIVATED_ONLY = frozenset(
+    {
+        "GetAutoConf",
+        "GetAutoConfTurn",
+        "GetBlending",
+        "GetCartAcc",
+        "GetCartAngVel",
+        "GetCartLinVel",
+        "GetConf",
+        "GetConfTurn",
+        "GetJointAcc",
+        "GetJointVel",
+        "GetJointVelLimit",
+        "GetModelJointLimits",
+        "GetMoveDuration",
+        "GetMoveDurationCfg",
+        "GetMoveJumpApproachVel",
+        "GetMoveJumpHeight",
+        "GetMoveMode",
+        "GetPayload",
+        "GetTorqueLimits",
+        "GetTorqueLimitsCfg",
+        "GetTrf",
+        "GetVelTimeout",
+        "GetWrf",
+        "GetCmdPendingCount",
+        "ClearMotion",
+        "PauseMotion",
+        "ResumeMotion",
+        "StartProgram",
+    }
+)
+#: Commands allowed only while deactivated (facts §0 DEACT; Table 1: 1026).
+DEACTIVATED_ONLY = frozenset(
+    {
+        "SetCalibrationCfg",
+        "SetJointLimits",
+        "SetJointLimitsCfg",
+        "SetNetworkOptions",
+        "SetPStop2Cfg",
+        "SetRobotName",
+        "SetSimModeCfg",
+        "SetCollisionCfg",
+        "SetToolSphere",
+        "SetWorkZoneCfg",
+        "SetWorkZoneLimits",
+        "RebootRobot",
+    }
+)
+#: Queued commands when commands.yaml is silent (MC chapter: all motion commands; OA queued rows).
+QUEUED_FALLBACK = frozenset(
+    {
+        "Delay",
+        "MoveJoints",
+        "MoveJointsRel",
+        "MoveJointsVel",
+        "MoveJump",
+        "MoveLin",
+        "MoveLinRelTrf",
+        "MoveLinRelWrf",
+        "MoveLinVelTrf",
+        "MoveLinVelWrf",
+        "MovePose",
+        "SetCheckpoint",
+        *(
+            setter
+            for setter in (
+                "SetAutoConf",
+                "SetAutoConfTurn",
+                "SetBlending",
+                "SetCartAcc",
+                "SetCartAngVel",
+                "SetCartLinVel",
+                "SetConf",
+                "SetConfTurn",
+                "SetJointAcc",
+                "SetJointVel",
+                "SetJointVelLimit",
+                "SetMoveDuration",
+                "SetMoveDurationCfg",
+                "SetMoveJumpApproachVel",
+                "SetMoveJumpHeight",
+                "SetMoveMode",
+                "SetPayload",
+                "SetTorqueLimits",
+                "SetTorqueLimitsCfg",
+                "SetTrf",
+                "SetVelTimeout",
+                "SetWrf",
+            )
+        ),
+        "SetOutputState",
+        "SetVacuumPurgeDuration",
+        "SetVacuumThreshold",
+        "VacuumGrip",
+        "VacuumRelease",
+    }
+)
+#: MVK01 commands (OA chapter): 1044 without the module, 1043 for a bank other than 1.
+MODULE_COMMANDS = frozenset(
+    {
+        "GetIoSim",
+        "SetIoSim",
+        "GetRtInputState",
+        "GetRtIoStatus",
+        "GetRtOutputState",
+        "GetRtVacuumPressure",
+        "GetRtVacuumState",
+        "GetVacuumPurgeDuration",
+        "GetVacuumThreshold",
+        "SetOutputState",
+        "SetOutputState_Immediate",
+        "SetVacuumPurgeDuration",
+        "SetVacuumPurgeDuration_Immediate",
+        "SetVacuumThreshold",
+        "SetVacuumThreshold_Immediate",
+        "VacuumGrip",
+        "VacuumGrip_Immediate",
+        "VacuumRelease",
+        "VacuumRelease_Immediate",
+    }
+)
+#: Argument counts used when commands.yaml does not describe a command.
+FALLBACK_ARITY: dict[str, tuple[int, ...]] = {
+    **{name: (4,) for name in ("MoveJoints", "MoveJointsRel", "MoveJointsVel", "MovePose", "MoveJump")},
+    **{
+        name: (4,) for name in ("MoveLin", "MoveLinRelTrf", "MoveLinRelWrf", "MoveLinVelTrf", "MoveLinVelWrf")
+    },
+    **{name: (4,) for name in ("SetTrf", "SetWrf", "SetPayload", "SetTorqueLimits", "SetToolSphere")},
+    **{name: (4,) for name in ("SetMoveJumpHeight", "SetMoveJumpApproachVel")},
+    **{
+        name: (2,)
+        for name in ("SetTorqueLimitsCfg", "SetWorkZoneCfg", "SetVacuumThreshold", "LogUserCommands")
+    },
+    "SetWorkZoneLimits": (6,),
+    "SetJointLimits": (3,),
+    "Delay": (1,),
+    "SetCheckpoint": (1,),
+    "SyncCmdQueue": (0, 1),
+    "ActivateSim": (0, 1),
+    "GetJointLimits": (1,),
+    "GetModelJointLimits": (1,),
+    "GetSafetyStopStatus": (1,),
+    "ConnectionWatchdog": (1,),
+}
+TIME_SCALED_MIN = 1e-3
+
+
+class Robot(RobotCore):
+    """The reference MCS500: subclass it and override one ``cmd_*``/``run_*`` method to make a mutant."""
+
+    # ----------------------------------------------------------------------------------------------
+    # Dispatch support
+    # ----------------------------------------------------------------------------------------------
+    def default_requires(self, name: str) -> frozenset[str]:
+        if name in MODULE_COMMANDS:
+            return frozenset({"module-present"})
+        if name in QUEUED_FALLBACK:
+            return frozenset({"activated", "not-in-error"})
+        if name in ACTIVATED_ONLY:
+            return frozenset({"activated"})
+        if name in DEACTIVATED_ONLY:
+            return frozenset({"deactivated"})
+        return frozenset()
+
+    def check_preconditions(self, name: str, rule: CommandRule | None, values: tuple[Value, ...]) -> None:
+        if rule is None:
+            expected = FALLBACK_ARITY.get(name)
+            if expected is not None and len(values) not in expected:
+                raise CommandRefused(1003)
+        if name in MODULE_COMMANDS and (rule is None or "module-present" not in rule.requires):
+            if values and name.endswith(
+                ("IoSim", "InputState", "OutputState", "IoStatus", "OutputState_Immediate")
+            ):
+                if values[0] != 1:
+                    raise CommandRefused(1043)
+            if not self.config.io_module_present:
+                raise CommandRefused(1044)
+        super().check_preconditions(name, rule, values)
+
+    def is_queued(self, name: str, rule: CommandRule | None) -> bool:
+        if rule is not None:
+            return rule.queued
+        return name in QUEUED_FALLBACK
+
+    def queue_command(self, invocation: Invocation) -> None:
+        """Put a queued command in the FIFO (§3.1.4); its reply, if any, comes when it executes.
+
+        §3.3.2: while a P-Stop 2 configured as "Clear motion" is present, motion commands are ignored and
+        [3032][1] is sent again.
+        """
+        if self.safety[3032] == 1 and int(self.setting_number("SetPStop2Cfg")) == 3:
+            self.set_safety_state(3032, 1, repeat=True)
+            return
+        if self.saving_program is not None:
+            self.saved_programs.setdefault(str(self.saving_program), []).append(
+                QueuedCommand(invocation.name, invocation.values, invocation.text)
+            )
+        if invocation.name.startswith("Set") and invocation.name != "SetCheckpoint":
+            self.store_setting(invocation.name, invocation.values, active=False)
+        self.enqueue(QueuedCommand(invocation.name, invocation.values, invocation.text))
+
+    def generic_command(self, invocation: Invocation) -> None:
+        """A command of commands.yaml without a dedicated handler, answered from its entry."""
+        name, rule = invocation.name, invocation.rule
+        if self.is_queued(name, rule):
+            self.queue_command(invocation)
+            return
+        code = rule.replies[0] if rule is not None and rule.replies else None
+        if name.startswith("Get"):
+            setter = self.catalog.readback_of(name)
+            if setter is not None:
+                self.reply(code or 2085, self.format_values(self.setting(setter.name)))
+                return
+            if code is not None:
+                fields = self.catalog.code_fields.get(code)
+                if fields:
+                    values = [str(self.timestamp_us()) if f == "t" else "0" for f in fields]
+                    self.reply(code, ",".join(values))
+                    return
+                self.reply(code, command_text=invocation.text)
+                return
+        if name.startswith(("Set", "Enable")) and invocation.values:
+            self.store_setting(name, invocation.values)
+        if code is not None and code in self.catalog.code_fields:
+            self.reply(code, self.format_values(invocation.values))
+            return
+        self.reply(code or 2085, command_text=invocation.text)
+
+    def reply_code(self, invocation: Invocation, fallback: int) -> int:
+        """The success code of commands.yaml, else the handler's (Table 2)."""
+        rule = invocation.rule
+        return rule.replies[0] if rule is not None and rule.replies else fallback
+
+    # ----------------------------------------------------------------------------------------------
+    # Robot control commands (RC chapter)
+    # ----------------------------------------------------------------------------------------------
+    def cmd_ActivateRobot(self, inv: Invocation) -> None:
+        """RC › ActivateRobot (p. 191): [2000]; already activated → reply, nothing done; 1013 when a
+        safety stop or the operation mode prevents it (Table 1)."""
+        if self.activated:
+            self.reply(2000)
+            return
+        if self.activation_blocked():
+            raise CommandRefused(1013)
+        self.activated = True
+        self.homed = True  # the MCS500 needs no homing (BT › Homing); hs = 1 once activated
+        self.error = False
+        self.paused = False
+        self.motion.joints = self.motion.joints
+        self.reply(2000)
+        self.pump()
+
+    def cmd_DeactivateRobot(self, inv: Invocation) -> None:
+        """RC › DeactivateRobot (p. 195): [2004]; settings reset, checkpoints discarded."""
+        if not self.activated:
+            self.reply(2004)
+            return
+        self.deactivate()
+
+    def cmd_Home(self, inv: Invocation) -> None:
+        """RC › Home (p. 197): effective only on the Meca500; an MCS500 answers [2002] (Table 2)."""
+        self.reply(2002)
+
+    def cmd_ResetError(self, inv: Invocation) -> None:
+        """RC › ResetError (p. 202): [2005] if in error, [2006] otherwise; pm stays 1 (§3.3.1)."""
+        if not self.error:
+            self.reply(2006)
+            return
+        if not self.error_resettable:
+            raise CommandRefused(1025)
+        self.error = False
+        self.error_code = None
+        self.reply(2005)
+
+    def cmd_PauseMotion(self, inv: Invocation) -> None:
+        """RC › PauseMotion (p. 200): [2042] always, [3004] if the robot was moving; queue kept."""
+        was_moving = self.motion.moving
+        self.pause_queue()
+        self.reply(2042)
+        if was_moving:
+            self.reply(3004)
+        self.update_motion_flags(suppress_end_of_movement=True)
+
+    def pause_queue(self) -> None:
+        """Stop where the robot is and keep the rest of the move for ResumeMotion."""
+        self.paused = True
+        active = self.halt_motion()
+        if active is not None and active.resume is not None:
+            resume = active.resume
+            if resume.name == "Delay" and isinstance(active.segment, HoldSegment):
+                elapsed = self.now() - active.segment.start_time
+                resume.remaining = max(0.0, active.segment.duration - elapsed)
+            self.motion.queue.appendleft(resume)
+
+    def cmd_ResumeMotion(self, inv: Invocation) -> None:
+        """RC › ResumeMotion (p. 203): [2043]; also resets the stops awaiting it (§3.3.2, §3.3.4, §3.3.6)."""
+        present = [code for code in RESUME_MOTION_STOPS if self.safety[code] == 1]
+        if present:
+            # The stop is still present: resuming is not possible (CY: no active safety stop signal).
+            self.set_safety_state(present[0], 1, repeat=True)
+            return
+        for code in sorted(RESUME_MOTION_STOPS):
+            if self.safety[code] == 2:
+                self.set_safety_state(code, 0)
+        if self.safety[3087] == 0:
+            self.minor_error_active = False
+        self.paused = False
+        self.reply(2043)
+        self.pump()
+
+    def cmd_ClearMotion(self, inv: Invocation) -> None:
+        """RC › ClearMotion (p. 193): [2044] (both ports, Table 3), pending checkpoints → [3040]."""
+        self.stop_and_clear()
+        self.paused = True
+        self.emit(2044, self.text_for(2044), control=True, monitoring=True)
+        self.update_motion_flags()
+
+    def cmd_ResetPStop2(self, inv: Invocation) -> None:
+        """Deprecated name of the P-Stop 2 reset (vendor client, facts §8.3 P-6): same as ResumeMotion."""
+        self.cmd_ResumeMotion(inv)
+
+    def cmd_ActivateSim(self, inv: Invocation) -> None:
+        """RC › ActivateSim (p. 192): only while deactivated ([1027]); m = 0 disables."""
+        if self.activated:
+            raise CommandRefused(1027)
+        mode = inv.integer(0) if inv.values else int(self.setting_number("SetSimModeCfg"))
+        if mode not in (0, 1, 2):
+            raise CommandRefused(1003)
+        self.simulation_mode = mode
+        self.reply(2046 if mode == 0 else 2045)
+
+    def cmd_DeactivateSim(self, inv: Invocation) -> None:
+        """RC › DeactivateSim (p. 196): [2046]; [1027] while activated."""
+        if self.activated:
+            raise CommandRefused(1027)
+        self.simulation_mode = 0
+        self.reply(2046)
+
+    def cmd_SetEob(self, inv: Invocation) -> None:
+        """RC › SetEob (p. 205): [2054] enabled / [2055] disabled; kept until reboot."""
+        enabled = self._flag(inv)
+        self.store_setting("SetEob", (enabled,))
+        self.reply(2054 if enabled else 2055)
+
+    def cmd_SetEom(self, inv: Invocation) -> None:
+        """RC › SetEom (p. 206): [2052] enabled / [2053] disabled; kept until reboot."""
+        enabled = self._flag(inv)
+        self.store_setting("SetEom", (enabled,))
+        self.reply(2052 if enabled else 2053)
+
+    def cmd_SetCtrlPortMonitoring(self, inv: Invocation) -> None:
+        """RC › SetCtrlPortMonitoring (p. 204): [2096]; the monitoring stream is copied to the control
+        port. Enabling it also sends the state messages, which the vendor client waits for ([2007])."""
+        enabled = self._flag(inv)
+        self.ctrl_port_monitoring = bool(enabled)
+        text = "Monitoring on control port enabled" if enabled else "Monitoring on control port disabled"
+        self.reply(2096, text)
+        if enabled:
+            for code, body in self.connection_state_messages():
+                self.reply(code, body)
+
+    def cmd_SetMonitoringInterval(self, inv: Invocation) -> None:
+        """RC › SetMonitoringInterval (p. 207): t in s within the profile range (0.001–1)."""
+        self._expect(inv, 1)
+        interval = inv.number(0)
+        limits = self.catalog.monitoring_interval
+        if (limits.minimum is not None and interval < limits.minimum - 1e-12) or (
+            limits.maximum is not None and interval > limits.maximum + 1e-12
+        ):
+            raise CommandRefused(1003)
+        self.monitoring_interval = interval
+        self.monitoring_interval_changed()
+        code = self.reply_code(inv, 2085)
+        if code == 2116:
+            self.reply(2116, self.format_value(interval))
+        else:
+            self.reply(code, command_text=inv.text)
+
+    def monitoring_interval_changed(self) -> None:
+        """Tell the monitoring cycle to restart its timeline with the new period."""
+        if self.interval_listener is not None:
+            self.interval_listener()
+
+    def cmd_GetMonitoringInterval(self, inv: Invocation) -> None:
+        """DR › GetMonitoringInterval (p. 242): [2116][t]."""
+        self.reply(self.reply_code(inv, 2116), self.format_value(self.monitoring_interval))
+
+    def cmd_SetRealTimeMonitoring(self, inv: Invocation) -> None:
+        """RC › SetRealTimeMonitoring (p. 209): codes or names or All; replaces the set; [2117][codes]."""
+        self.realtime_codes = self.resolve_realtime_items(inv.values)
+        self.reply(self.reply_code(inv, 2117), ",".join(str(c) for c in self.realtime_codes))
+
+    def cmd_GetRealTimeMonitoring(self, inv: Invocation) -> None:
+        """DR › GetRealTimeMonitoring (p. 253): [2117][enabled codes] (may be empty)."""
+        self.reply(self.reply_code(inv, 2117), ",".join(str(c) for c in self.realtime_codes))
+
+    def cmd_SyncCmdQueue(self, inv: Invocation) -> None:
+        """RC › SyncCmdQueue (p. 218): [2097][n], a marker in the reply stream."""
+        marker = inv.integer(0) if inv.values else 0
+        if not 0 <= marker <= 2**32 - 1:
+            raise CommandRefused(1003)
+        self.reply(self.reply_code(inv, 2097), str(marker))
+
+    def cmd_SetRtc(self, inv: Invocation) -> None:
+        """RC › SetRtc (p. 212): sets the wall clock; the reply is not determinable (errata I-14)."""
+        self._expect(inv, 1)
+        self.rtc_offset = inv.number(0) - time.time()
+        rule = inv.rule
+        if rule is not None and rule.replies:
+            self.reply(rule.replies[0], command_text=inv.text)
+
+    def cmd_GetRtc(self, inv: Invocation) -> None:
+        """RT › GetRtc (p. 286): [2140][epoch seconds]."""
+        offset = getattr(self, "rtc_offset", 0.0)
+        self.reply(self.reply_code(inv, 2140), str(int(time.time() + offset)))
+
+    def cmd_ConnectionWatchdog(self, inv: Invocation) -> None:
+        """RC › ConnectionWatchdog (p. 194): [2177][1] on first arming, [2177][0] when cancelled."""
+        self._expect(inv, 1)
+        timeout = inv.number(0)
+        if timeout < 0 or timeout > (2**32 - 2) / 1000:
+            raise CommandRefused(1003)
+        if timeout == 0:
+            self.cancel_watchdog()
+            self.reply(self.reply_code(inv, 2177), "0")
+            return
+        first = self.watchdog_timeout == 0
+        self.arm_watchdog(timeout)
+        if first:
+            self.reply(self.reply_code(inv, 2177), "1")
+
+    def cmd_SetTimeScaling(self, inv: Invocation) -> None:
+        """RC › SetTimeScaling (p. 213): [2015][p], also a chg message on monitoring (Table 3)."""
+        self._expect(inv, 1)
+        scale = inv.number(0)
+        if not 0.001 <= scale <= 100:
+            raise CommandRefused(1003)
+        self.store_setting("SetTimeScaling", (scale,))
+        self.reply(2015, self.format_value(scale))
+        self.emit(2015, self.format_value(scale), control=False, monitoring=True)
+
+    def cmd_GetTimeScaling(self, inv: Invocation) -> None:
+        """DR › GetTimeScaling (p. 259): [2015][p]."""
+        self.reply(self.reply_code(inv, 2015), self.format_value(self.setting_number("SetTimeScaling")))
+
+    def cmd_SetRecoveryMode(self, inv: Invocation) -> None:
+        """RC › SetRecoveryMode (p. 211): [2049] on / [2050] off, also chg on monitoring (Table 3)."""
+        enabled = self._flag(inv)
+        self.store_setting("SetRecoveryMode", (enabled,))
+        code = 2049 if enabled else 2050
+        self.emit_state(code, self.text_for(code))
+
+    def cmd_GetRecoveryMode(self, inv: Invocation) -> None:
+        """DR › GetRecoveryMode (p. 254): [2122][e]."""
+        self.reply(self.reply_code(inv, 2122), str(int(self.setting_number("SetRecoveryMode"))))
+
+    def cmd_RebootRobot(self, inv: Invocation) -> None:
+        """RC › RebootRobot (p. 201): only while deactivated; every connection is closed (§3.3.8)."""
+        self.reply(self.reply_code(inv, 2085), command_text=inv.text)
+        self.reboot()
+
+    def reboot(self) -> None:
+        """Restart: boot defaults, connections closed, [3083][2] until the Reset button (§3.3.8)."""
+        self.cancel_watchdog()
+        if self.motion.timer is not None:
+            self.motion.timer.cancel()
+            self.motion.timer = None
+        self.link.close_all()
+        self.boot()
+        self.safety[3083] = 2
+        self.monitoring_interval_changed()
+
+    def cmd_LogTrace(self, inv: Invocation) -> None:
+        """RC › LogTrace (p. 198): the reply is not stated; the chapter's generic [2085]."""
+        self.reply(self.reply_code(inv, 2085), command_text=inv.text)
+
+    def cmd_TcpDump(self, inv: Invocation) -> None:
+        """RC › TcpDump (p. 219): [3035] now, [3036] at the end of the capture."""
+        duration = inv.number(0) if inv.values else 60.0
+        if duration <= 0:
+            raise CommandRefused(1003)
+        self.reply(3035, f"TCP dump capture started for {self.format_value(duration, 0)} seconds.")
+        if self.tcpdump is not None:
+            self.tcpdump.cancel()
+        self.tcpdump = self.loop.call_later(duration, self._tcpdump_done)
+
+    def _tcpdump_done(self) -> None:
+        self.tcpdump = None
+        self.reply(3036)
+
+    def cmd_TcpDumpStop(self, inv: Invocation) -> None:
+        """RC › TcpDumpStop (p. 220): [3036]; nothing happens when no capture runs."""
+        if self.tcpdump is not None:
+            self.tcpdump.cancel()
+            self.tcpdump = None
+            self.reply(3036)
+
+    def cmd_StartSaving(self, inv: Invocation) -> None:
+        """RC › StartSaving (p. 215): [2060]; [1030] if already saving. Queued commands are recorded."""
+        if self.saving_program is not None:
+            raise CommandRefused(1030)
+        program = inv.integer(0) if inv.values else 1
+        self.saving_program = program
+        self.saved_programs[str(program)] = []
+        self.reply(2060)
+
+    def cmd_StopSaving(self, inv: Invocation) -> None:
+        """RC › StopSaving (p. 217): [2061][n commands saved.] then [2065] (no looping on the MCS500)."""
+        if self.saving_program is None:
+            raise CommandRefused(1022)
+        count = len(self.saved_programs.get(str(self.saving_program), []))
+        self.saving_program = None
+        self.reply(2061, f"{count} commands saved.")
+        self.reply(2065)
+
+    def cmd_StartProgram(self, inv: Invocation) -> None:
+        """RC › StartProgram (p. 214): [2063]; [3017] when no program is saved under that name."""
+        name = str(inv.values[0]) if inv.values else "1"
+        program = self.saved_programs.get(name)
+        if not program:
+            raise CommandRefused(3017)
+        self.reply(2063, f"Offline program {name} started.")
+        for item in program:
+            self.enqueue(QueuedCommand(item.name, item.values, item.text))
+        self.enqueue(QueuedCommand("_EndOfProgram", (), ""))
+
+    def run__EndOfProgram(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        self.reply(3013)
+        return None
+
+    # ----------------------------------------------------------------------------------------------
+    # Data requests (DR and RT chapters)
+    # ----------------------------------------------------------------------------------------------
+    def cmd_GetStatusRobot(self, inv: Invocation) -> None:
+        """RT › GetStatusRobot (p. 288): [2007][as,hs,sm,es,pm,eob,eom] in any state."""
+        self.reply(2007, self.status_body())
+
+    def cmd_GetFwVersion(self, inv: Invocation) -> None:
+        """DR › GetFwVersion (p. 235): [2081][vX.Y.Z], as in the banner."""
+        self.reply(self.reply_code(inv, 2081), f"v{self.config.firmware}")
+
+    def cmd_GetFwVersionFull(self, inv: Invocation) -> None:
+        """Vendor client handshake (facts §8.3 P-6): [2082][X.Y.Z.build], consistent with the banner."""
+        self.reply(2082, self.firmware_full())
+
+    def cmd_GetRobotSerial(self, inv: Invocation) -> None:
+        """DR › GetRobotSerial (p. 257): [2083][serial]."""
+        self.reply(self.reply_code(inv, 2083), self.config.serial)
+
+    def cmd_GetProductType(self, inv: Invocation) -> None:
+        """DR › GetProductType (p. 251): [2084][MCS500]."""
+        self.reply(self.reply_code(inv, 2084), self.catalog.product_type)
+
+    def cmd_GetJoints(self, inv: Invocation) -> None:
+        """Legacy GetJoints (RT p. 281 note): [2026][θ1,θ2,d3,θ4] without timestamp."""
+        self.reply(2026, self.format_values(self.current_joints()))
+
+    def cmd_GetPose(self, inv: Invocation) -> None:
+        """Legacy GetPose (RT p. 277 note): [2027][x,y,z,γ] without timestamp."""
+        self.reply(2027, self.format_values(self.current_pose().as_tuple()))
+
+    def realtime_request(self, inv: Invocation) -> None:
+        code = REALTIME_GETTERS[inv.name]
+        body = self.realtime_body(code, self.now())
+        if body is None:
+            raise CommandRefused(1001)
+        self.reply(self.reply_code(inv, code), body)
+
+    def cmd_GetRtTargetJointPos(self, inv: Invocation) -> None:
+        """RT › GetRtTargetJointPos (p. 281): [2200][t,θ1,θ2,d3,θ4]."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtTargetCartPos(self, inv: Invocation) -> None:
+        """RT › GetRtTargetCartPos (p. 277): [2201][t,x,y,z,γ]."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtTargetJointVel(self, inv: Invocation) -> None:
+        """RT › GetRtTargetJointVel (p. 283): [2202]."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtTargetJointTorq(self, inv: Invocation) -> None:
+        """RT › GetRtTargetJointTorq (p. 282): [2203]."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtTargetCartVel(self, inv: Invocation) -> None:
+        """RT › GetRtTargetCartVel (p. 278): [2204]."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtTargetConf(self, inv: Invocation) -> None:
+        """RT › GetRtTargetConf (p. 279): [2208][t,ce]."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtTargetConfTurn(self, inv: Invocation) -> None:
+        """RT › GetRtTargetConfTurn (p. 280): [2209][t,ct]."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtJointPos(self, inv: Invocation) -> None:
+        """RT › GetRtJointPos (p. 274): [2210]; the emulated encoders follow the target exactly."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtCartPos(self, inv: Invocation) -> None:
+        """RT › GetRtCartPos (p. 270): [2211]."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtJointVel(self, inv: Invocation) -> None:
+        """RT › GetRtJointVel (p. 276): [2212]."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtJointTorq(self, inv: Invocation) -> None:
+        """RT › GetRtJointTorq (p. 275): [2213]."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtCartVel(self, inv: Invocation) -> None:
+        """RT › GetRtCartVel (p. 271): [2214]."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtConf(self, inv: Invocation) -> None:
+        """RT › GetRtConf (p. 272): [2218][t,ce]."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtConfTurn(self, inv: Invocation) -> None:
+        """RT › GetRtConfTurn (p. 273): [2219][t,ct]."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtWrf(self, inv: Invocation) -> None:
+        """RT › GetRtWrf (p. 285): [2228][t,x,y,z,γ]."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtTrf(self, inv: Invocation) -> None:
+        """RT › GetRtTrf (p. 284): [2229][t,x,y,z,γ]."""
+        self.realtime_request(inv)
+
+    def cmd_GetRtVacuumPressure(self, inv: Invocation) -> None:
+        """OA › GetRtVacuumPressure (p. 316): [2343][t,p]."""
+        self.realtime_request(inv)
+
+    def setting_request(self, inv: Invocation) -> None:
+        setter, code = SETTING_GETTERS[inv.name]
+        self.reply(self.reply_code(inv, code), self.format_values(self.setting(setter)))
+
+    def handler_for(self, name: str) -> Callable[[Invocation], None] | None:
+        """``cmd_<Name>``, else the stored-setting reader for every entry of SETTING_GETTERS."""
+        handler = super().handler_for(name)
+        if handler is None and name in SETTING_GETTERS:
+            return self.setting_request
+        if handler is None and (
+            name in QUEUED_FALLBACK or name in FALLBACK_DEFAULTS or name in MODULE_COMMANDS
+        ):
+            return self.generic_command  # known without a spec entry: answered like a spec command
+        return handler
+
+    def cmd_GetConf(self, inv: Invocation) -> None:
+        """DR › GetConf (p. 232): [2029][ce], or [2029][*] with automatic selection."""
+        auto = int(self.setting_number("SetAutoConf")) == 1
+        self.reply(self.reply_code(inv, 2029), "*" if auto else str(int(self.setting_number("SetConf"))))
+
+    def cmd_GetConfTurn(self, inv: Invocation) -> None:
+        """DR › GetConfTurn (p. 233): [2036][ct], or [2036][*] with automatic selection."""
+        auto = int(self.setting_number("SetAutoConfTurn")) == 1
+        self.reply(self.reply_code(inv, 2036), "*" if auto else str(int(self.setting_number("SetConfTurn"))))
+
+    def cmd_GetAutoConf(self, inv: Invocation) -> None:
+        """DR › GetAutoConf (p. 223): [2028][e]."""
+        self.reply(self.reply_code(inv, 2028), str(int(self.setting_number("SetAutoConf"))))
+
+    def cmd_GetAutoConfTurn(self, inv: Invocation) -> None:
+        """DR › GetAutoConfTurn (p. 224): [2031][e]."""
+        self.reply(self.reply_code(inv, 2031), str(int(self.setting_number("SetAutoConfTurn"))))
+
+    def _joint_number(self, inv: Invocation) -> int:
+        self._expect(inv, 1)
+        joint = inv.integer(0)
+        if not 1 <= joint <= 4:
+            raise CommandRefused(1003)
+        return joint
+
+    def cmd_GetJointLimits(self, inv: Invocation) -> None:
+        """DR › GetJointLimits (p. 237): [2090][n,min,max], the effective limits."""
+        joint = self._joint_number(inv)
+        limits = self.joint_limits()
+        body = f"{joint},{self.format_values((limits.lower[joint - 1], limits.upper[joint - 1]))}"
+        self.reply(self.reply_code(inv, 2090), body)
+
+    def cmd_GetModelJointLimits(self, inv: Invocation) -> None:
+        """DR › GetModelJointLimits (p. 241): [2113][n,min,max], the factory limits."""
+        joint = self._joint_number(inv)
+        limits = self.catalog.joint_limits
+        body = f"{joint},{self.format_values((limits.lower[joint - 1], limits.upper[joint - 1]))}"
+        self.reply(self.reply_code(inv, 2113), body)
+
+    def cmd_SetJointLimits(self, inv: Invocation) -> None:
+        """CC › SetJointLimits (p. 182): inside the factory limits; (n,0,0) restores them; [2092][n]."""
+        self._expect(inv, 3)
+        joint = inv.integer(0)
+        low, high = inv.number(1), inv.number(2)
+        if not 1 <= joint <= 4:
+            raise CommandRefused(1003)
+        factory = self.catalog.joint_limits
+        if low == 0 and high == 0:
+            self.store.delete(f"joint_limits.{joint}")
+        else:
+            if not (factory.lower[joint - 1] <= low < high <= factory.upper[joint - 1]):
+                raise CommandRefused(1003)
+            self.store.set(f"joint_limits.{joint}", [low, high])
+        self.reply(self.reply_code(inv, 2092), str(joint))
+
+    def cmd_SetJointLimitsCfg(self, inv: Invocation) -> None:
+        """CC › SetJointLimitsCfg (p. 183): [2093][User-defined joint limits enabled./disabled.]."""
+        enabled = self._flag(inv)
+        self.store_setting("SetJointLimitsCfg", (enabled,))
+        state = "enabled" if enabled else "disabled"
+        self.reply(self.reply_code(inv, 2093), f"User-defined joint limits {state}.")
+
+    def cmd_SetCalibrationCfg(self, inv: Invocation) -> None:
+        """CC › SetCalibrationCfg (p. 181): [2170][e]."""
+        enabled = self._flag(inv)
+        self.store_setting("SetCalibrationCfg", (enabled,))
+        self.reply(self.reply_code(inv, 2170), str(enabled))
+
+    def cmd_GetRobotCalibrated(self, inv: Invocation) -> None:
+        """DR › GetRobotCalibrated (p. 255): [2122][1] (errata I-5: same code as GetRecoveryMode)."""
+        self.reply(self.reply_code(inv, 2122), "1")
+
+    def cmd_GetNetworkOptions(self, inv: Invocation) -> None:
+        """DR › GetNetworkOptions (p. 248): [2119][n1,n2..n6] (n2–n6 unused)."""
+        keep_alive = int(self.setting_number("SetNetworkOptions"))
+        self.reply(self.reply_code(inv, 2119), f"{keep_alive},0,0,0,0,0")
+
+    def cmd_GetCmdPendingCount(self, inv: Invocation) -> None:
+        """RT › GetCmdPendingCount (p. 267): [2080][n] commands in the queue."""
+        self.reply(self.reply_code(inv, 2080), str(len(self.motion.queue)))
+
+    def cmd_GetCheckpoint(self, inv: Invocation) -> None:
+        """DR › GetCheckpoint (p. 230): [2157][n] last reached."""
+        self.reply(self.reply_code(inv, 2157), str(self.last_checkpoint))
+
+    def cmd_GetCheckpointDiscarded(self, inv: Invocation) -> None:
+        """DR › GetCheckpointDiscarded (p. 231): [2149][n] most recently discarded."""
+        self.reply(self.reply_code(inv, 2149), str(self.last_discarded_checkpoint))
+
+    def cmd_GetSafetyStopStatus(self, inv: Invocation) -> None:
+        """RT › GetSafetyStopStatus (p. 287): [n][s] for one of the safety-signal codes."""
+        self._expect(inv, 1)
+        code = inv.integer(0)
+        if code not in SAFETY_CODES:
+            raise CommandRefused(1003)
+        self.reply(code, str(self.safety[code]))
+
+    def cmd_GetOperationMode(self, inv: Invocation) -> None:
+        """RT › GetOperationMode (p. 268): [m] 0 locked, 1 automatic, 2 manual (errata I-4)."""
+        self.reply(self.reply_code(inv, 2176), str(self.operation_mode))
+
+    def cmd_GetTorqueLimitsStatus(self, inv: Invocation) -> None:
+        """RT › GetTorqueLimitsStatus (p. 289): [3028][s]."""
+        self.reply(self.reply_code(inv, 3028), str(int(self.torque_limit_exceeded)))
+
+    def cmd_GetCollisionStatus(self, inv: Invocation) -> None:
+        """WZ › GetCollisionStatus (p. 293): [2182][v,g1,oid1,g2,oid2]; no collision is emulated."""
+        self.reply(self.reply_code(inv, 2182), "0,0,0,0,0")
+
+    def cmd_GetWorkZoneStatus(self, inv: Invocation) -> None:
+        """WZ › GetWorkZoneStatus (p. 297): [2183][v,g,oid]."""
+        self.reply(self.reply_code(inv, 2183), "0,0,0")
+
+    # ----------------------------------------------------------------------------------------------
+    # Persistent configuration setters (CC and WZ chapters)
+    # ----------------------------------------------------------------------------------------------
+    def configuration_setter(self, inv: Invocation) -> None:
+        code, chg = SETTER_REPLIES[inv.name]
+        if inv.name == "SetWorkZoneLimits":
+            values = inv.numbers()
+            if len(values) != 6:
+                raise CommandRefused(1003)
+            if all(v == 0 for v in values):
+                self.store_setting(inv.name, self.default_of(inv.name))
+            elif not all(values[i] < values[i + 3] for i in range(3)):
+                raise CommandRefused(1003)
+            else:
+                self.store_setting(inv.name, values)
+        else:
+            self.store_setting(inv.name, inv.values)
+        self.reply(self.reply_code(inv, code), command_text=inv.text)
+        if chg is not None:
+            self.emit(chg, self.format_values(self.setting(inv.name)), control=False, monitoring=True)
+
+    def cmd_SetPStop2Cfg(self, inv: Invocation) -> None:
+        """CC › SetPStop2Cfg (p. 185): l ∈ {2 pause, 3 clear}; [2178]."""
+        self.configuration_setter(inv)
+
+    def cmd_SetSimModeCfg(self, inv: Invocation) -> None:
+        """CC › SetSimModeCfg (p. 187): [2188]."""
+        self.configuration_setter(inv)
+
+    def cmd_SetWorkZoneCfg(self, inv: Invocation) -> None:
+        """WZ › SetWorkZoneCfg (p. 300): [2164]; chg [2163] on monitoring."""
+        self.configuration_setter(inv)
+
+    def cmd_SetWorkZoneLimits(self, inv: Invocation) -> None:
+        """WZ › SetWorkZoneLimits (p. 301): min < max on each axis, zeros restore; [2166]; chg [2165]."""
+        self.configuration_setter(inv)
+
+    def cmd_SetToolSphere(self, inv: Invocation) -> None:
+        """WZ › SetToolSphere (p. 299): [2168]; chg [2167]."""
+        self.configuration_setter(inv)
+
+    def cmd_SetCollisionCfg(self, inv: Invocation) -> None:
+        """WZ › SetCollisionCfg (p. 298): [2180]; chg [2181]."""
+        self.configuration_setter(inv)
+
+    def cmd_SetRobotName(self, inv: Invocation) -> None:
+        """CC › SetRobotName (p. 186): ≤ 63 letters, digits, hyphens, not starting with a hyphen."""
+        name = str(inv.values[0]) if inv.values else ""
+        if (
+            not (0 < len(name) <= 63)
+            or name.startswith("-")
+            or not all(c.isalnum() or c == "-" for c in name)
+        ):
+            raise CommandRefused(1003)
+        self.configuration_setter(inv)
+
+    def cmd_SetNetworkOptions(self, inv: Invocation) -> None:
+        """CC › SetNetworkOptions (p. 184): keep-alive 0–60 s."""
+        self.configuration_setter(inv)
+
+    def cmd_EnableEtherNetIp(self, inv: Invocation) -> None:
+        """CC › EnableEtherNetIp (p. 179)."""
+        self.configuration_setter(inv)
+
+    def cmd_EnableProfinet(self, inv: Invocation) -> None:
+        """CC › EnableProfinet (p. 180)."""
+        self.configuration_setter(inv)
+
+    # ----------------------------------------------------------------------------------------------
+    # MVK01 vacuum and I/O module (OA chapter); reached only when the module is configured present
+    # ----------------------------------------------------------------------------------------------
+    def cmd_GetIoSim(self, inv: Invocation) -> None:
+        """OA › GetIoSim (p. 308): [2056][bid,e]."""
+        self.reply(self.reply_code(inv, 2056), f"1,{int(self.setting_number('SetIoSim'))}")
+
+    def cmd_SetIoSim(self, inv: Invocation) -> None:
+        """OA › SetIoSim (p. 328): [2056][bid,e]."""
+        self.store_setting("SetIoSim", (inv.integer(1),))
+        self.reply(self.reply_code(inv, 2056), f"1,{inv.integer(1)}")
+
+    def cmd_GetRtIoStatus(self, inv: Invocation) -> None:
+        """OA › GetRtIoStatus (p. 314): [2330][t,bid,present,simMode,errorCode]."""
+        sim = int(self.setting_number("SetIoSim"))
+        self.reply(self.reply_code(inv, 2330), f"{self.timestamp_us()},1,1,{sim},0")
+
+    def cmd_GetRtInputState(self, inv: Invocation) -> None:
+        """OA › GetRtInputState (p. 313): [2341][t,bid,p1..p8]."""
+        self.reply(self.reply_code(inv, 2341), f"{self.timestamp_us()},1,0,0,0,0,0,0,0,0")
+
+    def cmd_GetRtOutputState(self, inv: Invocation) -> None:
+        """OA › GetRtOutputState (p. 315): [2340][t,bid,p1..p8]."""
+        pins = self.store.get("outputs")
+        values = pins if isinstance(pins, list) and len(pins) == 8 else [0] * 8
+        self.reply(self.reply_code(inv, 2340), f"{self.timestamp_us()},1,{','.join(str(v) for v in values)}")
+
+    def cmd_GetRtVacuumState(self, inv: Invocation) -> None:
+        """OA › GetRtVacuumState (p. 317): [2342][t,v,h,p]."""
+        vacuum = int(bool(getattr(self, "vacuum_on", False)))
+        self.reply(self.reply_code(inv, 2342), f"{self.timestamp_us()},{vacuum},0,0")
+
+    def cmd_VacuumGrip_Immediate(self, inv: Invocation) -> None:
+        """OA › VacuumGrip_Immediate (p. 337)."""
+        self.vacuum_on = True
+        self.emit(2342, f"{self.timestamp_us()},1,0,0", control=False, monitoring=True)
+        self.reply(self.reply_code(inv, 2085), command_text=inv.text)
+
+    def cmd_VacuumRelease_Immediate(self, inv: Invocation) -> None:
+        """OA › VacuumRelease_Immediate (p. 339)."""
+        self.vacuum_on = False
+        self.emit(2342, f"{self.timestamp_us()},0,0,0", control=False, monitoring=True)
+        self.reply(self.reply_code(inv, 2085), command_text=inv.text)
+
+    # ----------------------------------------------------------------------------------------------
+    # Variables (VAR chapter, beta): persistent, typed by their first value
+    # ----------------------------------------------------------------------------------------------
+    def _variables(self) -> dict[str, object]:
+        stored = self.store.get("variables")
+        return dict(stored) if isinstance(stored, dict) else {}
+
+    def cmd_CreateVariable(self, inv: Invocation) -> None:
+        """VAR › CreateVariable (p. 347): [2552][name,value,cyclicId,override]; [1552] on a clash."""
+        args = inv.command.args
+        if len(args) < 2:
+            raise CommandRefused(1552, "Missing argument")
+        name, raw = args[0], args[1]
+        cyclic = args[2] if len(args) > 2 else "0"
+        override = args[3] if len(args) > 3 else "0"
+        try:
+            value = json.loads(raw)
+        except ValueError:
+            raise CommandRefused(1552, f"Invalid value for {name}") from None
+        variables = self._variables()
+        existing = variables.get(name)
+        if existing is not None and override != "1" and type(existing) is not type(value):
+            raise CommandRefused(1552, f"Variable {name} exists with another type")
+        if existing is None or override == "1":
+            variables[name] = value
+            self.store.set("variables", variables)  # type: ignore[arg-type]
+        self.reply(2552, f"{name},{json.dumps(variables[name], separators=(',', ':'))},{cyclic},{override}")
+
+    def cmd_DeleteVariable(self, inv: Invocation) -> None:
+        """VAR › DeleteVariable (p. 348): [2553][name]; [1553] when unknown."""
+        name = inv.command.args[0] if inv.command.args else ""
+        variables = self._variables()
+        if name not in variables:
+            raise CommandRefused(1553, f"Variable {name} does not exist")
+        del variables[name]
+        self.store.set("variables", variables)  # type: ignore[arg-type]
+        self.reply(2553, name)
+
+    def cmd_GetVariable(self, inv: Invocation) -> None:
+        """VAR › GetVariable (p. 349): [2551][name,value,cyclicId]; [1551] when unknown."""
+        name = inv.command.args[0] if inv.command.args else ""
+        variables = self._variables()
+        if name not in variables:
+            raise CommandRefused(1551, f"Variable {name} does not exist")
+        self.reply(2551, f"{name},{json.dumps(variables[name], separators=(',', ':'))},0")
+
+    def cmd_SetVariable(self, inv: Invocation) -> None:
+        """VAR › SetVariable (p. 350): same type required; [2554][name,value]; [1554] otherwise."""
+        args = inv.command.args
+        if len(args) < 2:
+            raise CommandRefused(1554, "Missing argument")
+        name = args[0]
+        variables = self._variables()
+        try:
+            value = json.loads(",".join(args[1:]))
+        except ValueError:
+            raise CommandRefused(1554, f"Invalid value for {name}") from None
+        if name not in variables or type(variables[name]) is not type(value):
+            raise CommandRefused(1554, f"Cannot modify {name}")
+        variables[name] = value
+        self.store.set("variables", variables)  # type: ignore[arg-type]
+        self.reply(2554, f"{name},{json.dumps(value, separators=(',', ':'))}")
+
+    def cmd_ListVariables(self, inv: Invocation) -> None:
+        """VAR › ListVariables (p. 350): [2550][var1,var2,…]."""
+        self.reply(2550, ",".join(sorted(self._variables())))
+
+    # ----------------------------------------------------------------------------------------------
+    # Queued commands (MC chapter): receipt
+    # ----------------------------------------------------------------------------------------------
+    def _queued(self, inv: Invocation) -> None:
+        self._expect_fallback(inv)
+        self.queue_command(inv)
+
+    def cmd_MoveJoints(self, inv: Invocation) -> None:
+        """MC › MoveJoints (p. 130): queued; limits are checked when it executes (1007)."""
+        self._queued(inv)
+
+    def cmd_MoveJointsRel(self, inv: Invocation) -> None:
+        """MC › MoveJointsRel (p. 132)."""
+        self._queued(inv)
+
+    def cmd_MoveJointsVel(self, inv: Invocation) -> None:
+        """MC › MoveJointsVel (p. 133)."""
+        self._queued(inv)
+
+    def cmd_MovePose(self, inv: Invocation) -> None:
+        """MC › MovePose (p. 142)."""
+        self._queued(inv)
+
+    def cmd_MoveJump(self, inv: Invocation) -> None:
+        """MC › MoveJump (p. 134)."""
+        self._queued(inv)
+
+    def cmd_MoveLin(self, inv: Invocation) -> None:
+        """MC › MoveLin (p. 136)."""
+        self._queued(inv)
+
+    def cmd_MoveLinRelTrf(self, inv: Invocation) -> None:
+        """MC › MoveLinRelTrf (p. 138)."""
+        self._queued(inv)
+
+    def cmd_MoveLinRelWrf(self, inv: Invocation) -> None:
+        """MC › MoveLinRelWrf (p. 139)."""
+        self._queued(inv)
+
+    def cmd_MoveLinVelTrf(self, inv: Invocation) -> None:
+        """MC › MoveLinVelTrf (p. 140)."""
+        self._queued(inv)
+
+    def cmd_MoveLinVelWrf(self, inv: Invocation) -> None:
+        """MC › MoveLinVelWrf (p. 141)."""
+        self._queued(inv)
+
+    def cmd_Delay(self, inv: Invocation) -> None:
+        """MC › Delay (p. 129): a pause after the preceding motions; t ≥ 0 (range not stated)."""
+        if inv.values and inv.number(0) < 0:
+            raise CommandRefused(1003)
+        self._queued(inv)
+
+    def cmd_SetCheckpoint(self, inv: Invocation) -> None:
+        """MC › SetCheckpoint (p. 151): n 1–8000 (the vendor client also uses 8001–8191, facts P-7)."""
+        self._expect(inv, 1)
+        number = inv.integer(0)
+        rule = inv.rule
+        upper = 8191.0
+        if rule is not None and rule.args and rule.args[0].max is not None:
+            upper = max(rule.args[0].max, 8191.0)
+        if not 1 <= number <= upper:
+            raise CommandRefused(1003)
+        self.queue_command(Invocation(inv.name, inv.command, inv.text, (number,), inv.rule))
+
+    def validate_arguments(self, rule: CommandRule | None, args: tuple[str, ...]) -> tuple[Value, ...]:
+        if rule is not None and rule.name == "SetCheckpoint" and len(args) == 1:
+            # The vendor client's internal checkpoints 8001–8191 exceed the manual's 1–8000 (facts P-7).
+            number = parse_float(args[0])
+            if number is not None and number.is_integer() and 8000 < number <= 8191:
+                return (int(number),)
+        return super().validate_arguments(rule, args)
+
+    # ----------------------------------------------------------------------------------------------
+    # Queued commands: execution (called by the motion queue, RobotCore.pump)
+    # ----------------------------------------------------------------------------------------------
+    def execute_queued(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        runner = getattr(self, f"run_{item.name}", None)
+        if runner is not None:
+            result: ActiveSegment | None = runner(item, now)
+            return result
+        if item.name.startswith("Set"):
+            self.active_settings[item.name] = item.values
+        return None
+
+    def run_SetCheckpoint(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        self.checkpoint_reached(int(float(item.values[0])))
+        return None
+
+    def run_SetConf(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        """MC › SetConf (p. 153): also disables automatic posture selection."""
+        self.active_settings["SetConf"] = item.values
+        self.active_settings["SetAutoConf"] = (0,)
+        self.settings.setdefault("SetAutoConf", (0,))
+        return None
+
+    def run_SetConfTurn(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        """MC › SetConfTurn (p. 154): also disables automatic turn selection."""
+        self.active_settings["SetConfTurn"] = item.values
+        self.active_settings["SetAutoConfTurn"] = (0,)
+        return None
+
+    def run_SetAutoConf(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        """MC › SetAutoConf (p. 143): 0 makes the posture reached so far the desired one."""
+        self.active_settings["SetAutoConf"] = item.values
+        if int(float(item.values[0])) == 0:
+            self.active_settings["SetConf"] = (self.elbow() or 1,)
+        return None
+
+    def run_SetAutoConfTurn(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        """MC › SetAutoConfTurn (p. 145): 0 makes the current turn the desired one."""
+        self.active_settings["SetAutoConfTurn"] = item.values
+        if int(float(item.values[0])) == 0:
+            self.active_settings["SetConfTurn"] = (self.turn(),)
+        return None
+
+    def run_SetMoveMode(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        """MC › SetMoveMode (p. 167): chg [2189] on monitoring when the mode changes (Table 3)."""
+        changed = self.active("SetMoveMode") != item.values
+        self.active_settings["SetMoveMode"] = item.values
+        if changed:
+            self.emit(2189, self.format_values(item.values), control=False, monitoring=True)
+        return None
+
+    def run_Delay(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        duration = item.remaining if item.remaining is not None else float(item.values[0])
+        duration /= self.time_scale()
+        resume = QueuedCommand("Delay", item.values, item.text)
+        return ActiveSegment(HoldSegment(now, duration, self.motion.joints), item, resume)
+
+    # -- joint-space moves -------------------------------------------------------------------------
+    def time_scale(self) -> float:
+        """SetTimeScaling slows everything without changing paths (RC p. 213)."""
+        return max(self.setting_number("SetTimeScaling") / 100.0, TIME_SCALED_MIN)
+
+    def joint_speed_and_accel(self) -> tuple[JointVector, JointVector]:
+        """Speeds: SetJointVel capped by SetJointVelLimit; accelerations: SetJointAcc (MC pp. 156–158)."""
+        scale = self.time_scale()
+        fraction = min(self.active_number("SetJointVel"), self.active_number("SetJointVelLimit")) / 100.0
+        if self.setting_number("SetRecoveryMode"):
+            fraction = min(fraction, 0.1)  # recovery mode: "significantly reduced" velocities (RC p. 211)
+        accel_fraction = self.active_number("SetJointAcc") / 100.0
+        speed = tuple(v * fraction * scale for v in self.config.max_joint_speed)
+        accel = tuple(a * accel_fraction * scale * scale for a in self.config.max_joint_accel)
+        return (speed[0], speed[1], speed[2], speed[3]), (accel[0], accel[1], accel[2], accel[3])
+
+    def check_joint_limits(self, target: JointVector, item: QueuedCommand) -> None:
+        """Table 1 [1007]: a joint is, or would end, outside the user-defined limits (MC p. 130)."""
+        limits = self.catalog.joint_limits if self.setting_number("SetRecoveryMode") else self.joint_limits()
+        index = limits.violation(target)
+        if index is not None:
+            low, high = limits.lower[index], limits.upper[index]
+            text = (
+                f"Joint over limit ({self.format_value(target[index], 3)} is not in range "
+                f"[{self.format_value(low, 3)},{self.format_value(high, 3)}] for joint {index + 1}). "
+                f"- Command: '{item.text}'."
+            )
+            raise MotionFault(1007, text)
+
+    def joint_segment(self, item: QueuedCommand, now: float, target: JointVector) -> ActiveSegment:
+        start = self.motion.joints
+        if int(self.active_number("SetMoveMode")) == 1:
+            profile = TrapezoidProfile.for_duration(self.active_number("SetMoveDuration") / self.time_scale())
+        else:
+            speed, accel = self.joint_speed_and_accel()
+            profile = joint_move_profile(start, target, speed, accel)
+        resume = QueuedCommand("MoveJoints", item.values, item.text, target_joints=target)
+        return ActiveSegment(JointSegment(now, start, target, profile), item, resume)
+
+    def _vector(self, item: QueuedCommand) -> JointVector:
+        values = [float(v) if not isinstance(v, str) else float(parse_float(v) or 0.0) for v in item.values]
+        if len(values) != 4:
+            raise MotionFault(1003, self.text_for(1003, item.text))
+        return (values[0], values[1], values[2], values[3])
+
+    def run_MoveJoints(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        target = item.target_joints if item.target_joints is not None else self._vector(item)
+        self.check_joint_limits(target, item)
+        return self.joint_segment(item, now, target)
+
+    def run_MoveJointsRel(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        delta = self._vector(item)
+        start = self.motion.joints
+        target: JointVector = (
+            start[0] + delta[0],
+            start[1] + delta[1],
+            start[2] + delta[2],
+            start[3] + delta[3],
+        )
+        self.check_joint_limits(target, item)
+        return self.joint_segment(item, now, target)
+
+    def desired_elbow(self) -> int | None:
+        if int(self.active_number("SetAutoConf")) == 1:
+            return None
+        return int(self.active_number("SetConf")) or None
+
+    def apply_desired_turn(self, joints: JointVector) -> JointVector:
+        """Keep θ4 in the desired turn when automatic turn selection is off (MC › SetConfTurn)."""
+        if int(self.active_number("SetAutoConfTurn")) == 1:
+            return joints
+        wanted = int(self.active_number("SetConfTurn"))
+        theta4 = joints[3] + 360.0 * (wanted - turn_configuration(joints[3]))
+        return (joints[0], joints[1], joints[2], theta4)
+
+    def solve_pose(self, target: Pose, near: JointVector, elbow: int | None) -> JointVector | None:
+        limits = self.catalog.joint_limits if self.setting_number("SetRecoveryMode") else self.joint_limits()
+        return self.kinematics.joints_for(
+            target, self.frame("SetWrf"), self.frame("SetTrf"), near, limits, elbow
+        )
+
+    def unreachable(self, item: QueuedCommand, *, along_path: bool = False) -> MotionFault:
+        """Table 1 [1016] (one of its three texts)."""
+        if along_path:
+            text = (
+                "The requested linear move is not possible due to a pose out of reach along the path. "
+                f"- Command: '{item.text}'"
+            )
+        else:
+            text = f"Destination pose out of reach for any configuration. - Command: '{item.text}'"
+        return MotionFault(1016, text)
+
+    def _pose(self, item: QueuedCommand) -> Pose:
+        x, y, z, gamma = self._vector(item)
+        return Pose(x, y, z, gamma)
+
+    def run_MovePose(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        """MC › MovePose (p. 142): executed as a joint move; 1016 when out of reach."""
+        target = item.target_pose if item.target_pose is not None else self._pose(item)
+        joints = self.solve_pose(target, self.motion.joints, self.desired_elbow())
+        if joints is None:
+            raise self.unreachable(item)
+        joints = self.apply_desired_turn(joints)
+        self.check_joint_limits(joints, item)
+        return self.joint_segment(item, now, joints)
+
+    def run_MoveJump(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        """MC › MoveJump (p. 134): uses the joint velocity settings; simplified to one joint move."""
+        return self.run_MovePose(item, now)
+
+    # -- Cartesian moves ---------------------------------------------------------------------------
+    def cartesian_segment(self, item: QueuedCommand, now: float, target: Pose) -> ActiveSegment:
+        start_joints = self.motion.joints
+        start_pose = self.current_pose(joints=start_joints)
+        target = Pose(target.x, target.y, target.z, shortest_rotation(start_pose.gamma, target.gamma))
+        elbow = self.elbow(start_joints) or None  # Cartesian moves stay in one workspace zone (BT)
+        desired = self.desired_elbow()
+        if desired is not None and elbow is not None and desired != elbow:
+            raise MotionFault(1033, "Start conf mismatch")
+
+        def solve(pose: Pose, near: JointVector) -> JointVector | None:
+            return self.solve_pose(pose, near, elbow if elbow is not None else None)
+
+        reachable, _ = path_is_reachable(start_pose, target, start_joints, solve)
+        if not reachable:
+            end_ok = solve(target, start_joints) is not None
+            raise self.unreachable(item, along_path=end_ok)
+        scale = self.time_scale()
+        if int(self.active_number("SetMoveMode")) == 1:
+            profile = TrapezoidProfile.for_duration(self.active_number("SetMoveDuration") / scale)
+        else:
+            accel = self.active_number("SetCartAcc") / 100.0
+            profile = cartesian_move_profile(
+                start_pose,
+                target,
+                self.active_number("SetCartLinVel") * scale,
+                self.active_number("SetCartAngVel") * scale,
+                DEFAULT_MAX_CART_LINEAR_ACCEL * accel * scale * scale,
+                DEFAULT_MAX_CART_ANGULAR_ACCEL * accel * scale * scale,
+            )
+        resume = QueuedCommand("MoveLin", item.values, item.text, target_pose=target)
+        segment = CartesianSegment(now, start_pose, target, start_joints, solve, profile)
+        return ActiveSegment(segment, item, resume)
+
+    def run_MoveLin(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        """MC › MoveLin (p. 136): a straight line of the TCP; 1016 when the path leaves the workspace."""
+        target = item.target_pose if item.target_pose is not None else self._pose(item)
+        return self.cartesian_segment(item, now, target)
+
+    def run_MoveLinRelTrf(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        """MC › MoveLinRelTrf (p. 138): displacement in the current TRF."""
+        delta = self._pose(item)
+        return self.cartesian_segment(item, now, compose(self.current_pose(joints=self.motion.joints), delta))
+
+    def run_MoveLinRelWrf(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        """MC › MoveLinRelWrf (p. 139): displacement along WRF axes at the current TCP."""
+        d = self._pose(item)
+        p = self.current_pose(joints=self.motion.joints)
+        return self.cartesian_segment(item, now, Pose(p.x + d.x, p.y + d.y, p.z + d.z, p.gamma + d.gamma))
+
+    # -- velocity moves ----------------------------------------------------------------------------
+    def velocity_timeout(self) -> float:
+        """MC › SetVelTimeout (p. 176), affected by SetTimeScaling."""
+        return self.active_number("SetVelTimeout") / self.time_scale()
+
+    def run_MoveJointsVel(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        """MC › MoveJointsVel (p. 133): constant velocity for the timeout; stops before a joint limit."""
+        velocity = self._vector(item)
+        limits = self.joint_limits()
+        segment = JointVelocitySegment(now, self.motion.joints, velocity, self.velocity_timeout(), limits)
+        return ActiveSegment(segment, item, None)
+
+    def cartesian_velocity(self, item: QueuedCommand, now: float, *, in_tool_frame: bool) -> ActiveSegment:
+        vx, vy, vz, wz = self._vector(item)
+        start_joints = self.motion.joints
+        start_pose = self.current_pose(joints=start_joints)
+        if in_tool_frame:
+            rotated = compose(Pose(0.0, 0.0, 0.0, start_pose.gamma), Pose(vx, vy, vz, 0.0))
+            vx, vy = rotated.x, rotated.y
+        elbow = self.elbow(start_joints) or None
+
+        def solve(pose: Pose, near: JointVector) -> JointVector | None:
+            return self.solve_pose(pose, near, elbow)
+
+        segment = CartesianVelocitySegment(
+            now, start_pose, start_joints, (vx, vy, vz), wz, self.velocity_timeout(), solve
+        )
+        return ActiveSegment(segment, item, None)
+
+    def run_MoveLinVelTrf(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        """MC › MoveLinVelTrf (p. 140)."""
+        return self.cartesian_velocity(item, now, in_tool_frame=True)
+
+    def run_MoveLinVelWrf(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
+        """MC › MoveLinVelWrf (p. 141)."""
+        return self.cartesian_velocity(item, now, in_tool_frame=False)
+
+    # ----------------------------------------------------------------------------------------------
+    # Helpers
+    # ----------------------------------------------------------------------------------------------
+    def _expect(self, inv: Invocation, count: int) -> None:
+        if len(inv.values) != count:
+            raise CommandRefused(1003)
+
+    def _expect_fallback(self, inv: Invocation) -> None:
+        if inv.rule is None or inv.rule.args is None:
+            expected = FALLBACK_ARITY.get(inv.name)
+            if expected is not None and len(inv.values) not in expected:
+                raise CommandRefused(1003)
+
+    def _flag(self, inv: Invocation) -> int:
+        self._expect(inv, 1)
+        value = inv.integer(0)
+        if value not in (0, 1):
+            raise CommandRefused(1003)
+        return value
+
+    # ----------------------------------------------------------------------------------------------
+    # Stimuli: physical events of the stimulus port (docs/contracts.md; §3.3.2–§3.3.11)
+    # ----------------------------------------------------------------------------------------------
+    def power_off_stop(self, code: int) -> None:
+        """A stop that cuts motor power: full stop, queue cleared, deactivated (§3.3.3 E-Stop/P-Stop 1).
+
+        Sends [code][1], [2044] and [2004] (and [3040] for pending checkpoints).
+        """
+        self.set_safety_state(code, 1)
+        if self.activated:
+            self.stop_and_clear()
+            self.emit(2044, self.text_for(2044), control=True, monitoring=True)
+            self.deactivate()
+        self.publish_status()
+
+    def stimulus_estop(self, pressed: bool) -> None:
+        """§3.3.3: E-Stop → [3070][1] + [2044] + [2004]; release → [3070][2]; Reset → [3070][0]."""
+        if pressed:
+            self.power_off_stop(3070)
+        elif self.safety[3070] == 1:
+            self.set_safety_state(3070, 2)
+
+    def stimulus_pstop1(self, asserted: bool) -> None:
+        """§3.3.3: P-Stop 1 (automatic mode) → [3069][1] + [2044] + [2004]; cleared → [3069][2]."""
+        if asserted:
+            self.power_off_stop(3069)
+        elif self.safety[3069] == 1:
+            self.set_safety_state(3069, 2)
+
+    def stimulus_pstop2(self, asserted: bool) -> None:
+        """§3.3.2: P-Stop 2 → [3032][1], stop without brakes; "Clear motion" (SetPStop2Cfg 3) deletes the
+        queue, "Pause motion" (2) keeps it; removal → [3032][2]; ResumeMotion → [2043] + [3032][0]."""
+        if asserted:
+            self.set_safety_state(3032, 1, repeat=True)
+            if self.activated:
+                if int(self.setting_number("SetPStop2Cfg")) == 3:
+                    self.stop_and_clear()
+                else:
+                    self.pause_queue()
+                self.paused = True
+                self.update_motion_flags()
+            self.publish_status()
+        elif self.safety[3032] == 1:
+            self.set_safety_state(3032, 2)
+
+    def stimulus_reset(self) -> None:
+        """Reset button of the power supply: every stop awaiting it goes from 2 to 0 (§3.3.3–§3.3.10)."""
+        for code in sorted(RESET_BUTTON_STOPS):
+            if self.safety[code] == 2:
+                self.set_safety_state(code, 0)
+        if self.safety[3087] == 0:
+            self.minor_error_active = False
+
+    def stimulus_enabling_device(self, pressed: bool) -> None:
+        """§3.3.4: in manual mode, not pressed half-way → [3081][1] and motion paused; pressed → [3081][2]."""
+        self.enabling_device_pressed = pressed
+        if self.operation_mode != 2:
+            return
+        if pressed:
+            if self.safety[3081] == 1:
+                self.set_safety_state(3081, 2)
+        else:
+            self.enabling_device_released()
+
+    def enabling_device_released(self) -> None:
+        self.set_safety_state(3081, 1)
+        if self.activated:
+            self.pause_queue()
+            self.update_motion_flags()
+        self.publish_status()
+
+    def stimulus_operation_mode(self, mode: int) -> None:
+        """§3.3.5: any change → full stop, motor power removed, [3080][1] (Locked) or [3080][2]."""
+        if mode == self.operation_mode:
+            return
+        self.operation_mode = mode
+        self.set_safety_state(3080, 1 if mode == 0 else 2)
+        if self.activated:
+            self.stop_and_clear()
+            self.emit(2044, self.text_for(2044), control=True, monitoring=True)
+            self.deactivate()
+        if mode == 2 and not self.enabling_device_pressed:
+            self.set_safety_state(3081, 1)
+        elif mode != 2 and self.safety[3081] != 0:
+            self.set_safety_state(3081, 0)
+
+    def stimulus_voltage_fluctuation(self) -> None:
+        """§3.3.7: [3082][1], full stop, motor power removed, then [3082][2]; Reset → [3082][0]."""
+        self.power_off_stop(3082)
+        self.set_safety_state(3082, 2)
+
+    def stimulus_redundancy_fault(self) -> None:
+        """§3.3.9: [3084][1], full stop, motor power removed; only a reboot clears it (CY Table 21)."""
+        self.power_off_stop(3084)
+
+    def stimulus_standstill_fault(self) -> None:
+        """§3.3.10: [3085][1], motor power removed, [3085][2] once stopped; Reset → [3085][0]."""
+        self.power_off_stop(3085)
+        self.set_safety_state(3085, 2)
+
+    def stimulus_minor_error(self, present: bool) -> None:
+        """§3.3.11: [3087][1] (power removed, deactivated); resolved → [3087][2]; a reset → [3087][0]."""
+        if present:
+            self.minor_error_active = True
+            self.power_off_stop(3087)
+        elif self.safety[3087] == 1:
+            self.set_safety_state(3087, 2)
+
+    def stimulus_fault(self, code: int) -> None:
+        """A Table 1 hardware fault: error mode when activated (§3.3.1); 3006 cannot be reset."""
+        resettable = code != 3006
+        if not resettable:
+            self.hardware_fault = True
+        self.enter_error_mode(code, self.text_for(code), resettable=resettable)
+
+    def stimulus_torque_limit(self, exceeded: bool) -> None:
+        """MC › SetTorqueLimitsCfg (p. 173): severity 1 status [3028]; 2 also pauses; 4 also error [3029]."""
+        severity = int(self.active_number("SetTorqueLimitsCfg"))
+        if exceeded == self.torque_limit_exceeded:
+            return
+        self.torque_limit_exceeded = exceeded
+        if severity == 0:
+            return
+        self.emit_state(3028, str(int(exceeded)))
+        if exceeded and severity == 2 and self.activated:
+            self.pause_queue()
+            self.update_motion_flags()
+            self.publish_status()
+        elif exceeded and severity == 4:
+            self.enter_error_mode(3029, self.text_for(3029))
+
+    def stimulus_drop_connection(self) -> None:
+        """The robot sees the control connection drop (§3.3.6)."""
+        self.link.close_control()
