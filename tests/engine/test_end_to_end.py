@@ -1,0 +1,73 @@
+"""The real suite against the bundled emulator, through the real command line (``-m end_to_end``)."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import jsonschema
+import pytest
+
+from conformance.reporting import report_schema
+
+pytestmark = pytest.mark.end_to_end
+REPO = Path(__file__).resolve().parents[2]
+
+
+def _meca_conformance(*args: str, cwd: Path, timeout: float = 180) -> subprocess.CompletedProcess[str]:
+    environment = dict(os.environ)
+    environment["PYTHONPATH"] = os.pathsep.join(filter(None, [str(REPO), environment.get("PYTHONPATH")]))
+    return subprocess.run(
+        [sys.executable, "-m", "conformance", *args],
+        cwd=cwd,
+        env=environment,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        check=False,
+    )
+
+
+@pytest.fixture(scope="module")
+def suite_available() -> None:
+    suite = pytest.importorskip("conformance.suite", reason="the suite (conformance.suite) is not there yet")
+    emulator = pytest.importorskip("conformance.emulator", reason="the emulator is not there yet")
+    if not hasattr(suite, "collect_cases") or not hasattr(emulator, "EmulatorThread"):
+        pytest.skip("the suite or the emulator is not complete yet")
+
+
+@pytest.mark.usefixtures("suite_available")
+def test_a_quick_run_against_the_bundled_emulator_exits_0_with_no_deviation(tmp_path: Path) -> None:
+    started = time.monotonic()
+    completed = _meca_conformance("run", "--profile", "quick", "--report-dir", "tmp", cwd=tmp_path)
+    elapsed = time.monotonic() - started
+    report = json.loads((tmp_path / "tmp" / "report.json").read_text())
+    problems = [
+        f"{entry['id']}: {entry['outcome']}: {entry['reason'] or entry['deviations']}"
+        for entry in report["cases"]
+        if entry["outcome"] in ("deviation", "error")
+    ]
+    assert completed.returncode == 0, "\n".join(problems) or completed.stderr[-2000:]
+    jsonschema.validate(report, report_schema())
+    assert report["summary"]["deviations"] == 0 and report["summary"]["errors"] == 0
+    assert report["summary"]["cases"] > 0 and report["target"]["emulated"] is True
+    assert report["suite"]["complete"] is True
+    assert (tmp_path / "tmp" / "junit.xml").exists() and (tmp_path / "tmp" / "capture.pcap").exists()
+    assert elapsed < 90, f"the quick run took {elapsed:.0f} s"
+
+
+@pytest.mark.usefixtures("suite_available")
+def test_list_and_dry_run_of_the_real_suite_connect_to_nothing(tmp_path: Path) -> None:
+    listed = _meca_conformance("run", "--list", cwd=tmp_path)
+    assert listed.returncode == 0, listed.stderr
+    ids = [line.split()[0] for line in listed.stdout.splitlines() if line.strip()]
+    assert ids and len(ids) == len(set(ids))
+    # A target nobody listens on: a dry run must not even try it.
+    dry = _meca_conformance("run", "--dry-run", "--target", "192.0.2.1", "--report-dir", "r", cwd=tmp_path)
+    assert dry.returncode == 0, dry.stderr
+    assert "nothing is connected" in dry.stdout
+    assert not (tmp_path / "r").exists()
