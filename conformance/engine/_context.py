@@ -20,6 +20,8 @@ if TYPE_CHECKING:
 
 MOTION_NOT_ALLOWED = "motion not allowed on a real target without --allow-motion"
 NO_STIMULUS_PORT = "no stimulus port given (--stimulus-port)"
+#: Table 1: "Another user is already connected, closing connection." (one control client, §3.1.1)
+ANOTHER_USER_CONNECTED = 3001
 
 
 def _close_quietly(channel: Any) -> None:
@@ -61,10 +63,30 @@ class ControlSession:
             if self._channel is not None and _lost(self._channel):
                 self.drop()
             if self._channel is None:
-                self._channel = self._factory.open_control(self._recorder, self._guard.fork(), self._timeout)
+                self._channel = self._connect()
                 if self._on_banner is not None:
                     self._on_banner(self._channel)
             return self._channel
+
+    def _connect(self) -> ControlChannel:
+        """Open the session; while the robot still holds the previous connection (3001), retry briefly.
+
+        A case that released the session closes its own connections at its end, and the robot may take
+        a moment to notice; refusing the next case's session for that would be the suite's fault. The
+        retries are bounded by the connect timeout, and what a 3001 means is judged only by the cases
+        about connection rules, on their own channels.
+        """
+        deadline = time.monotonic() + self._timeout
+        pause = 0.02
+        while True:
+            channel = self._factory.open_control(self._recorder, self._guard.fork(), self._timeout)
+            if _banner_code(channel) != ANOTHER_USER_CONNECTED:
+                return channel
+            _close_quietly(channel)
+            if time.monotonic() + pause > deadline:
+                raise SuiteError("the endpoint still refuses the control connection with [3001]")
+            threading.Event().wait(pause)
+            pause = min(pause * 2, 0.5)
 
     def drop(self) -> None:
         """Close the session (if any); the next use reconnects."""
@@ -72,6 +94,14 @@ class ControlSession:
             channel, self._channel = self._channel, None
         if channel is not None:
             _close_quietly(channel)
+
+
+def _banner_code(channel: Any) -> int | None:
+    try:
+        code = getattr(channel.banner, "code", None)
+    except Exception:  # a dry-run channel has no banner to read
+        return None
+    return code if isinstance(code, int) else None
 
 
 def _lost(channel: Any) -> bool:

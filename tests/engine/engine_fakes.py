@@ -61,8 +61,9 @@ class FakeEndpoint:
     ``close_after_banner`` makes it a dying endpoint: it sends the banner and closes every connection.
     """
 
-    def __init__(self, *, close_after_banner: bool = False) -> None:
+    def __init__(self, *, close_after_banner: bool = False, refuse_first: int = 0) -> None:
         self.close_after_banner = close_after_banner
+        self.refuse_first = refuse_first  # this many connections get [3001] and are closed
         self.listener = socket.create_server(("127.0.0.1", 0))
         self.port: int = self.listener.getsockname()[1]
         self.received = bytearray()
@@ -89,6 +90,11 @@ class FakeEndpoint:
 
     def _serve(self, connection: socket.socket) -> None:
         try:
+            with self._lock:
+                refuse = self.accepted <= self.refuse_first
+            if refuse:
+                connection.sendall(b"[3001][Another user is already connected, closing connection.]\x00")
+                return
             connection.sendall(BANNER)
             if self.close_after_banner:
                 connection.shutdown(socket.SHUT_RDWR)

@@ -312,3 +312,13 @@ def test_a_bad_flag_exits_2_with_one_line(capsys: pytest.CaptureFixture[str]) ->
     assert exit_info.value.code == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "Traceback" not in err
+
+
+def test_the_shared_session_retries_while_the_endpoint_still_holds_the_previous_connection(
+    tmp_path: Path,
+) -> None:
+    with FakeEndpoint(refuse_first=2) as endpoint:
+        cases = CaseSet([case("CMD-GetStatusRobot", status_passes)])
+        assert run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases) == 0
+        assert endpoint.accepted == 3
+    assert _report(tmp_path)["target"]["banner"] == "[3000][Connected to MCS500 v11.1.4.]"  # type: ignore[index]
