@@ -291,6 +291,8 @@ class Robot(RobotCore):
                     raise CommandRefused(1043)
             if not self.config.io_module_present:
                 raise CommandRefused(1044)
+        if name in ("ActivateSim", "DeactivateSim") and self.activated:
+            raise CommandRefused(1027)  # Table 1: simulation mode changes only while deactivated
         super().check_preconditions(name, rule, values)
 
     def is_queued(self, name: str, rule: CommandRule | None) -> bool:
@@ -313,6 +315,8 @@ class Robot(RobotCore):
             )
         if invocation.name.startswith("Set") and invocation.name != "SetCheckpoint":
             self.store_setting(invocation.name, invocation.values, active=False)
+        if invocation.name in ("SetConf", "SetConfTurn"):  # MC pp. 153-154: also disables automatic selection
+            self.store_setting(invocation.name.replace("Set", "SetAuto", 1), (0,), active=False)
         self.enqueue(QueuedCommand(invocation.name, invocation.values, invocation.text))
 
     def generic_command(self, invocation: Invocation) -> None:
