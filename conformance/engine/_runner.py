@@ -27,6 +27,7 @@ from conformance.engine._context import CaseContext, ControlSession
 from conformance.engine._guard import MotionGuard, motion_command_names
 from conformance.engine._options import RunOptions, Target
 from conformance.transcript import Recorder
+from conformance.transport import LinkError
 
 if TYPE_CHECKING:
     from conformance.spec import SpecSet
@@ -363,18 +364,8 @@ class Runner:
 
 def _error_reason(error: BaseException) -> str:
     """``error`` outcome reason: link and suite failures in their own words, anything else as a suite bug."""
-    from conformance.engine._case import CaseDeadlineExceeded
-
-    if isinstance(error, SuiteError | CaseDeadlineExceeded):
+    if isinstance(error, SuiteError):
         return f"suite error: {describe_error(error)}"
-    if _is_link_error(error):
+    if isinstance(error, LinkError | OSError):
         return f"link error: {describe_error(error)}"
     return f"internal error in the case: {describe_error(error)}"
-
-
-def _is_link_error(error: BaseException) -> bool:
-    try:
-        from conformance.transport import LinkError
-    except ImportError:
-        return isinstance(error, OSError)
-    return isinstance(error, LinkError | OSError)
