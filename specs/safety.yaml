@@ -102,6 +102,9 @@ sequences:
     title: P-Stop 2 in the "Clear motion" configuration (SetPStop2Cfg(3), factory)
     needs: [stimulus:pstop2, deactivation]
     setup:
+      - send: ActivateRobot
+        expect: {messages: [{code: 2000}]}
+        notes: "Makes the DeactivateRobot below well defined (its reply while deactivated is not stated)."
       - send: DeactivateRobot
         expect: {messages: [{code: 2004}]}
       - send: "SetPStop2Cfg(3)"
@@ -132,6 +135,9 @@ sequences:
     title: P-Stop 2 in the "Pause motion" configuration (SetPStop2Cfg(2))
     needs: [stimulus:pstop2, deactivation]
     setup:
+      - send: ActivateRobot
+        expect: {messages: [{code: 2000}]}
+        notes: "Makes the DeactivateRobot below well defined (its reply while deactivated is not stated)."
       - send: DeactivateRobot
         expect: {messages: [{code: 2004}]}
       - send: "SetPStop2Cfg(2)"
@@ -453,18 +459,17 @@ sequences:
     section: "3.3.8"
     title: Robot reboot, motors powered by the Reset button
     needs: [stimulus:reboot, stimulus:reset]
+    errata: [ERRATA-X-11]
     setup:
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
     steps:
       - stimulus: reboot
         notes: "Every connection is closed by the reboot; the suite reconnects once the robot has booted (RebootRobot, RC p. 201, is the command that does the same on a deactivated robot)."
-      - send: GetStatusRobot
-        expect:
-          any_order: true
-          messages: [{code: 3083, payload: ["2"]}, {code: 2007}]
+      - send: "GetSafetyStopStatus(3083)"
+        expect: {messages: [{code: 3083, payload: ["2"]}]}
         status: {as: 0}
-        notes: "'After a reboot, the robot motors are not powered, and the message [3083][2] is sent' (a state message: sent on connection)."
+        notes: "'After a reboot, the robot motors are not powered, and the message [3083][2] is sent.' No connection exists while the robot boots; the suite reconnects (sending reopens the control connection) and asks for the stop state. Whether the state messages sent on a new connection include [3083] is ERRATA-X-11 (recorded only)."
       - stimulus: reset
         expect: {messages: [{code: 3083, payload: ["0"]}]}
         notes: "'Once the Reset button is pressed, the message [3083][0] is sent, and the robot motors are powered.'"

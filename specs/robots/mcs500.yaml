@@ -143,7 +143,8 @@ io_module:
 # Identity and version the reference emulator advertises (interop "Connect handshake").
 firmware:
   version: "11.1.4"                  # below 11.1.5: the vendor client stays on the text dialect (no EnableJsonMode)
-  full_version: "v11.1.4.10000"      # [2082][vx.x.x.xxxxx] (Table 3); GetFwVersionFull; build number is the emulator's choice
+  full_version: "11.1.4.4242"        # GetFwVersionFull → [2082] (EmulatorConfig.firmware_build 4242). Table 3 prints
+                                     # the template [2082][vx.x.x.xxxxx] with a leading "v"; the vendor client parses both
   fw_version_reply: "v11.1.4"        # [2081][vx.x.x] (DR › GetFwVersion p. 235)
   client_min_checkpoint_discarded: "10.2.1"   # from 10.2.1 the vendor client relies on [3040]
   client_json_mode_from: "11.1.5"             # from 11.1.5 the vendor client sends EnableJsonMode / JSON commands
@@ -161,10 +162,11 @@ banner:
   emulator_text: "Connected to MCS500 R1 v11.1.4"
 
 serial:
-  # GetRobotSerial → [2083][serial] (DR p. 257); format not stated. The vendor client treats an MCS500
-  # serial as digits (robot_classes.py get_serial_digit: int(serial)), so the emulator answers digits.
+  # GetRobotSerial → [2083][serial] (DR p. 257); format not stated: the suite accepts any such token.
+  # Note: the vendor client's deprecated get_serial_digit() does int(serial) for an MCS500 (digits only);
+  # its connect handshake only stores the text.
   format: "^[A-Za-z0-9][A-Za-z0-9-]*$"
-  emulator_value: "5000001"
+  emulator_value: "M500-EMU-0001"    # EmulatorConfig.serial
 
 # Kinematics (BT › Joint numbering, Reference frames, Workspace and singularities; facts §7).
 geometry:
