@@ -1,7 +1,7 @@
 """Reports of a run: report.json (with its JSON Schema), junit.xml, capture.pcap and the console."""
 
 from conformance.reporting._console import ConsoleProgress, print_summary, summary_text
-from conformance.reporting._coverage import coverage, observed_codes, sent_command_names
+from conformance.reporting._coverage import WireTally, coverage, observed_codes, sent_command_names
 from conformance.reporting._json import REPORT_SCHEMA_ID, build_report, report_schema, write_report_json
 from conformance.reporting._junit import build_junit, write_junit
 from conformance.reporting._pcap import CaptureWriter, write_pcap
@@ -15,6 +15,7 @@ __all__ = [
     "CaptureWriter",
     "ConsoleProgress",
     "ReportWriter",
+    "WireTally",
     "build_junit",
     "build_report",
     "coverage",

@@ -8,58 +8,82 @@ from __future__ import annotations
 
 import re
 from collections import defaultdict
-from collections.abc import Iterable, Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 from conformance.engine import RunRecord
-from conformance.protocol import FrameDecoder, parse_message
 from conformance.transcript import TranscriptEntry
 
 _COMMAND_NAME = re.compile(rb"\s*-?\s*([A-Za-z_][A-Za-z0-9_]*)")
 
 
-def sent_command_names(entries: Iterable[TranscriptEntry]) -> set[str]:
-    """Names of the commands sent on control connections (NUL or end-of-line terminated)."""
-    decoders: dict[int, FrameDecoder] = defaultdict(lambda: FrameDecoder(accept_eol=True))
-    names: set[str] = set()
-    for entry in entries:
-        if entry.channel != "control" or entry.direction != "tx":
-            continue
-        for frame in decoders[entry.connection].feed(entry.data):
-            data = getattr(frame, "data", None)
-            if data is None:
-                continue
-            match = _COMMAND_NAME.match(data)
-            if match is not None:
-                names.add(match.group(1).decode("ascii"))
-    return names
+class WireTally:
+    """Command names sent and codes received, read incrementally from the transcript.
+
+    Frames are split with ``bytes.split`` per connection (a run's transcript can hold megabytes of
+    monitoring data, and the report is rewritten after every case): commands end with NUL or an end of
+    line (§3), robot messages with NUL (§3.2.3).
+    """
+
+    def __init__(self) -> None:
+        self.commands: set[str] = set()
+        self.codes: set[int] = set()
+        self._pending: dict[tuple[int, str], bytes] = defaultdict(bytes)
+        self._consumed = 0
+
+    def update(self, entries: Sequence[TranscriptEntry]) -> None:
+        """Read the entries not seen yet (``entries`` is the run's whole, growing, transcript)."""
+        for entry in entries[self._consumed :]:
+            self._consume(entry)
+        self._consumed = max(self._consumed, len(entries))
+
+    def _consume(self, entry: TranscriptEntry) -> None:
+        if entry.direction == "tx" and entry.channel == "control":
+            for frame in self._frames(entry, _COMMAND_TERMINATORS):
+                match = _COMMAND_NAME.match(frame)
+                if match is not None:
+                    self.commands.add(match.group(1).decode("ascii"))
+        elif entry.direction == "rx" and entry.channel in ("control", "monitor"):
+            for frame in self._frames(entry, _MESSAGE_TERMINATOR):
+                match = _MESSAGE_CODE.match(frame)
+                if match is not None:
+                    self.codes.add(int(match.group(1)))
+
+    def _frames(self, entry: TranscriptEntry, terminators: re.Pattern[bytes]) -> list[bytes]:
+        key = (entry.connection, entry.direction)
+        pieces = terminators.split(self._pending[key] + entry.data)
+        self._pending[key] = pieces[-1][-4096:]
+        return pieces[:-1]
 
 
-def observed_codes(entries: Iterable[TranscriptEntry]) -> set[int]:
+_COMMAND_TERMINATORS = re.compile(rb"\x00|\r?\n")
+_MESSAGE_TERMINATOR = re.compile(rb"\x00")
+_MESSAGE_CODE = re.compile(rb"\s*\[(\d{4})\]")
+
+
+def sent_command_names(entries: Sequence[TranscriptEntry]) -> set[str]:
+    """Names of the commands sent on control connections."""
+    tally = WireTally()
+    tally.update(entries)
+    return tally.commands
+
+
+def observed_codes(entries: Sequence[TranscriptEntry]) -> set[int]:
     """Distinct message codes received on control and monitoring connections."""
-    decoders: dict[int, FrameDecoder] = defaultdict(FrameDecoder)
-    codes: set[int] = set()
-    for entry in entries:
-        if entry.channel not in ("control", "monitor") or entry.direction != "rx":
-            continue
-        for frame in decoders[entry.connection].feed(entry.data):
-            data = getattr(frame, "data", None)
-            if data is None:
-                continue
-            message = parse_message(data).message
-            if message is not None:
-                codes.add(message.code)
-    return codes
+    tally = WireTally()
+    tally.update(entries)
+    return tally.codes
 
 
 def _keys(mapping: object) -> list[Any]:
     return list(mapping.keys()) if isinstance(mapping, Mapping) else []
 
 
-def coverage(record: RunRecord) -> dict[str, dict[str, Any]]:
-    """The ``coverage`` object of report.json."""
+def coverage(record: RunRecord, tally: WireTally | None = None) -> dict[str, dict[str, Any]]:
+    """The ``coverage`` object of report.json (``tally`` carries what earlier calls already read)."""
     specs = record.specs
-    entries = tuple(record.recorder.entries)
+    tally = tally if tally is not None else WireTally()
+    tally.update(record.recorder.entries)
     requirement_ids = set(_keys(getattr(specs, "requirements", None)))
     command_names = _keys(getattr(specs, "commands", None))
     code_numbers = _keys(getattr(specs, "codes", None))
@@ -68,8 +92,8 @@ def coverage(record: RunRecord) -> dict[str, dict[str, Any]]:
     exercised = record.exercised_requirements()
     known_exercised = exercised & requirement_ids if requirement_ids else exercised
     by_lower = {str(name).lower(): str(name) for name in command_names}
-    sent = {by_lower[name.lower()] for name in sent_command_names(entries) if name.lower() in by_lower}
-    codes = observed_codes(entries)
+    sent = {by_lower[name.lower()] for name in tally.commands if name.lower() in by_lower}
+    codes = set(tally.codes)
     known_codes = {code for code in codes if code in set(code_numbers)}
     sequences = exercised & sequence_ids
     return {

@@ -12,7 +12,7 @@ from typing import Any
 
 from conformance import __version__
 from conformance.engine import CaseResult, Outcome, RunRecord
-from conformance.reporting._coverage import coverage
+from conformance.reporting._coverage import WireTally, coverage
 
 REPORT_SCHEMA_ID = "meca-conformance/report/1"
 
@@ -70,7 +70,7 @@ def _spec_version(specs: object) -> str | None:
     return None if version is None else str(version)
 
 
-def build_report(record: RunRecord) -> dict[str, Any]:
+def build_report(record: RunRecord, tally: WireTally | None = None) -> dict[str, Any]:
     """The report.json document of ``record`` (complete or not: a run that died still has one)."""
     counts = record.counts()
     summary: dict[str, int] = {"cases": len(record.results)}
@@ -108,14 +108,14 @@ def build_report(record: RunRecord) -> dict[str, Any]:
         },
         "summary": summary,
         "cases": [_case_entry(result) for result in record.results],
-        "coverage": coverage(record),
+        "coverage": coverage(record, tally),
         "error": record.error,
     }
 
 
-def write_report_json(record: RunRecord, path: Path) -> dict[str, Any]:
+def write_report_json(record: RunRecord, path: Path, tally: WireTally | None = None) -> dict[str, Any]:
     """Write report.json atomically (a reader never sees half a file); return the document."""
-    document = build_report(record)
+    document = build_report(record, tally)
     _write_atomically(path, json.dumps(document, indent=2, ensure_ascii=False) + "\n")
     return document
 

@@ -7,10 +7,12 @@ of everything done so far; the final write (in a ``finally``) completes it.
 from __future__ import annotations
 
 import sys
+import time
 from pathlib import Path
 
 from conformance.engine import Case, CaseResult, RunRecord
 from conformance.engine._channels import describe_error
+from conformance.reporting._coverage import WireTally
 from conformance.reporting._json import write_report_json
 from conformance.reporting._junit import write_junit
 from conformance.reporting._pcap import write_pcap
@@ -20,11 +22,17 @@ JUNIT_XML = "junit.xml"
 CAPTURE_PCAP = "capture.pcap"
 
 
+#: Between two incremental writes at least this long passes (the final write is never skipped).
+REWRITE_INTERVAL_S = 1.0
+
+
 class ReportWriter:
     """A run listener that keeps ``report_dir`` up to date."""
 
     def __init__(self, report_dir: Path) -> None:
         self.report_dir = report_dir
+        self._tally = WireTally()
+        self._last_write: float | None = None
 
     @property
     def report_path(self) -> Path:
@@ -32,18 +40,21 @@ class ReportWriter:
 
     def run_started(self, run: RunRecord) -> None:
         self.write(run, final=False)
+        self._last_write = None  # the first case's result is written at once
 
     def case_started(self, run: RunRecord, case: Case, index: int) -> None:
         pass
 
     def case_finished(self, run: RunRecord, result: CaseResult, index: int) -> None:
-        self.write(run, final=False)
+        if self._last_write is None or time.monotonic() - self._last_write >= REWRITE_INTERVAL_S:
+            self.write(run, final=False)
 
     def run_finished(self, run: RunRecord) -> None:
         pass
 
     def write(self, run: RunRecord, *, final: bool) -> None:
-        write_report_json(run, self.report_dir / REPORT_JSON)
+        self._last_write = time.monotonic()
+        write_report_json(run, self.report_dir / REPORT_JSON, self._tally)
         write_junit(run, self.report_dir / JUNIT_XML)
         if final:
             try:
