@@ -4,6 +4,7 @@
 ``coverage_main`` implement ``meca-conformance spec lint`` and ``spec coverage`` (docs/contracts.md).
 """
 
+from conformance.spec._crosschecks import leading_section
 from conformance.spec._loader import PRIMARY_MODEL, Inspection, inspect_specs, load_specs
 from conformance.spec._location import default_specs_dir
 from conformance.spec._model import (
@@ -87,6 +88,7 @@ __all__ = [
     "coverage_main",
     "default_specs_dir",
     "inspect_specs",
+    "leading_section",
     "lint_main",
     "load_specs",
 ]

@@ -7,6 +7,7 @@ validates, so that one typo gives one problem rather than a cascade of cross-che
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from pathlib import Path
 from types import MappingProxyType
@@ -63,11 +64,11 @@ def inspect_specs(specs_dir: Path) -> Inspection:
     problems: list[Problem] = []
 
     def read(display: str, schema_name: str) -> None:
-        data, found = read_yaml(specs_dir / display, display)
-        problems.extend(found)
-        if not any(problem.rule in _BLOCKING_RULES for problem in found):
-            documents[display] = data
-            problems.extend(validate_document(data, schemas / schema_name, display))
+        loaded = read_yaml(specs_dir / display, display)
+        problems.extend(loaded.problems)
+        if not any(problem.rule in _BLOCKING_RULES for problem in loaded.problems):
+            documents[display] = loaded.data
+            problems.extend(validate_document(loaded.data, schemas / schema_name, display, loaded.digest))
 
     for display, schema_name in SCHEMA_OF_FILE.items():
         read(display, schema_name)
@@ -96,8 +97,30 @@ def load_specs(specs_dir: Path | None = None) -> SpecSet:
     """The validated, cross-checked specs of ``specs_dir`` (default: the suite's own ``specs/``).
 
     Raises :class:`SpecError` carrying the first problem (file, entry, rule, message) and all of them.
+    A directory whose files have not changed since the last call gives the same (immutable) SpecSet
+    again: validating every file takes about a second, and the engine and emulator load often.
     """
-    inspection = inspect_specs(specs_dir if specs_dir is not None else default_specs_dir())
+    directory = (specs_dir if specs_dir is not None else default_specs_dir()).resolve()
+    return _load_cached(directory, _fingerprint(directory))
+
+
+def _fingerprint(directory: Path) -> tuple[tuple[str, int, int], ...]:
+    # Every file the loader reads, with its modification time and size (and the suite's schemas).
+    paths = [*directory.glob("*.yaml"), *directory.glob(f"{ROBOTS_DIR}/*.yaml"), *schema_dir().glob("*.json")]
+    stamps = []
+    for path in sorted(paths):
+        try:
+            stat = path.stat()
+        except OSError:
+            continue
+        stamps.append((str(path), stat.st_mtime_ns, stat.st_size))
+    return tuple(stamps)
+
+
+@functools.lru_cache(maxsize=8)
+def _load_cached(directory: Path, fingerprint: tuple[tuple[str, int, int], ...]) -> SpecSet:
+    del fingerprint  # part of the cache key only
+    inspection = inspect_specs(directory)
     if inspection.problems or inspection.specs is None:
         raise SpecError.from_problems(inspection.problems)
     return inspection.specs

@@ -9,11 +9,13 @@ from __future__ import annotations
 
 import functools
 import json
+from collections import OrderedDict
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import jsonschema
+import referencing.exceptions
 from jsonschema.exceptions import ValidationError, best_match
 
 from conformance.spec._problems import Problem
@@ -39,8 +41,33 @@ def _validator(schema_path: Path) -> jsonschema.Draft202012Validator:
     return jsonschema.Draft202012Validator(schema)
 
 
-def validate_document(document: Any, schema_path: Path, display: str) -> list[Problem]:
-    """Every schema violation of ``document`` (the YAML of file ``display``), one problem each."""
+# Validation of the 5,000 lines of specs/ takes about a second; a file whose text has not changed gets
+# the verdict it got before (tests lint many copies of specs/ that differ in one file).
+_VERDICTS: OrderedDict[tuple[str, str, str], list[Problem]] = OrderedDict()
+_VERDICTS_KEPT = 64
+
+
+def validate_document(
+    document: Any, schema_path: Path, display: str, text_digest: str | None = None
+) -> list[Problem]:
+    """Every schema violation of ``document`` (the YAML of file ``display``), one problem each.
+
+    ``text_digest`` identifies the file's text; with it, an unchanged file is not validated again.
+    """
+    if text_digest is None:
+        return _validate(document, schema_path, display)
+    key = (str(schema_path), display, text_digest)
+    if key in _VERDICTS:
+        _VERDICTS.move_to_end(key)
+        return list(_VERDICTS[key])
+    verdict = _validate(document, schema_path, display)
+    _VERDICTS[key] = verdict
+    while len(_VERDICTS) > _VERDICTS_KEPT:
+        _VERDICTS.popitem(last=False)
+    return list(verdict)
+
+
+def _validate(document: Any, schema_path: Path, display: str) -> list[Problem]:
     try:
         validator = _validator(schema_path)
     except FileNotFoundError:
@@ -49,7 +76,13 @@ def validate_document(document: Any, schema_path: Path, display: str) -> list[Pr
         first_line = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         return [Problem(display, "-", "schema", f"unusable JSON Schema {schema_path.name}: {first_line}")]
     problems: list[Problem] = []
-    errors = sorted(validator.iter_errors(document), key=lambda error: [str(part) for part in error.path])
+    try:
+        errors = sorted(validator.iter_errors(document), key=lambda error: [str(part) for part in error.path])
+    except referencing.exceptions.Unresolvable as exc:
+        # A $ref to a definition the schema lacks: the schema is broken, not the data.
+        return [
+            Problem(display, "-", "schema", f"unusable JSON Schema {schema_path.name}: unresolvable {exc}")
+        ]
     for error in errors:
         entry, where = _locate(document, list(error.absolute_path))
         message = _describe(error)
