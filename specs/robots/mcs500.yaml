@@ -155,9 +155,12 @@ banner:
   # Table 2/3: [3000][Connected to … x_x_x.x.x.] - the manual elides model and version, so a robot
   # conforms when the text starts with "Connected to".
   manual_regex: "^Connected to .+"
-  # What the vendor client parses (mecademicpy robot_classes.py from_command_response_string): model
-  # (case-insensitive among Meca500/MCS500/MCA250/MCA1000), one revision digit, " v", then the version.
-  vendor_regex: "^Connected to (?P<model>[Mm][Cc][Ss]500) R(?P<revision>[0-9])(?P<virtual>-virtual)?(?P<safe_boot>-safe-boot)? v(?P<major>[0-9]+)\\.(?P<minor>[0-9]+)\\.(?P<patch>[0-9]+)"
+  # format: the text an MCS500 banner has in the form the vendor client parses (mecademicpy
+  # robot_classes.py from_command_response_string: model case-insensitive among Meca500/MCS500/MCA250/
+  # MCA1000, one revision digit, optional -virtual/-safe-boot, " v", then major.minor.patch), matched
+  # against the whole text (re.fullmatch); a trailing period as in the manual's template is allowed.
+  # Whether a robot's banner matches it is informational (ERRATA-X-8, PROTO-BANNER-TEXT).
+  format: "Connected to (?P<model>[Mm][Cc][Ss]500) R(?P<revision>[0-9])(?P<virtual>-virtual)?(?P<safe_boot>-safe-boot)? v(?P<major>[0-9]+)\\.(?P<minor>[0-9]+)\\.(?P<patch>[0-9]+)\\.?"
   template: "Connected to MCS500 R1 v{version}"
   emulator_text: "Connected to MCS500 R1 v11.1.4"
 
