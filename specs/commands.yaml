@@ -3,7 +3,7 @@
 #
 # Keys (docs/contracts.md "commands.yaml"): name, id, section, chapter_section, category, execution, args,
 # variadic, default, persistence, replies, errors, requires, readback, robots, other_robot_replies, errata.
-# Extensions used here (documented in README with the spec format):
+# Extensions used here (the loader models them: conformance/spec CommandSpec / ArgSpec):
 #   source          absent = the command has a page in the manual; "manual-no-page" = named in the manual
 #                   without a page (GetJoints, GetPose, GetStatusGripper); "mecademicpy" = a name the vendor
 #                   client 3.0.3 sends that the manual does not document (errata ERRATA-P-6).
