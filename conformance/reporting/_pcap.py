@@ -10,12 +10,13 @@ scapy is imported here only, and only when a capture is written (architecture.md
 from __future__ import annotations
 
 import os
-import tempfile
+import socket
+import struct
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
+from conformance.reporting._json import temporary_sibling
 from conformance.transcript import TranscriptEntry
 
 HOST = "127.0.0.1"
@@ -38,37 +39,50 @@ class _Stream:
     finished: bool = False
 
 
+_FLAG_BITS = {"F": 0x01, "S": 0x02, "R": 0x04, "P": 0x08, "A": 0x10}
+_ETHERNET_HEADER = (
+    bytes.fromhex(SERVER_MAC.replace(":", "")) + bytes.fromhex(CLIENT_MAC.replace(":", "")) + b"\x08\x00",
+    bytes.fromhex(CLIENT_MAC.replace(":", "")) + bytes.fromhex(SERVER_MAC.replace(":", "")) + b"\x08\x00",
+)  # (from the client, from the server): destination MAC, source MAC, EtherType IPv4
+_LOOPBACK = socket.inet_aton(HOST)
+
+
 class CaptureWriter:
-    """Builds the packets of a transcript; :meth:`write` saves them as a classic pcap (Ethernet)."""
+    """Builds the packets of a transcript; :meth:`write` saves them as a classic pcap (Ethernet).
+
+    Headers are packed with :mod:`struct` (building scapy layer objects costs about 1.5 ms a packet, and
+    a run has tens of thousands); scapy computes the checksums and writes the file.
+    """
 
     def __init__(self) -> None:
-        from scapy.layers.inet import IP, TCP
-        from scapy.layers.l2 import Ether
-        from scapy.packet import Raw
+        from scapy.utils import checksum
 
-        self._ether, self._ip, self._tcp, self._raw = Ether, IP, TCP, Raw
-        self.packets: list[Any] = []
+        self._checksum = checksum
+        self.packets: list[tuple[float, bytes]] = []
         self._streams: dict[int, _Stream] = {}
 
     def _packet(
         self, stream: _Stream, from_client: bool, flags: str, when: float, payload: bytes = b""
     ) -> None:
         if from_client:
-            mac_src, mac_dst = CLIENT_MAC, SERVER_MAC
             sport, dport = stream.client_port, stream.server_port
             seq, ack = stream.client_seq, stream.server_seq
         else:
-            mac_src, mac_dst = SERVER_MAC, CLIENT_MAC
             sport, dport = stream.server_port, stream.client_port
             seq, ack = stream.server_seq, stream.client_seq
-        tcp = self._tcp(sport=sport, dport=dport, flags=flags, seq=seq % _SEQ_MOD, window=65535)
-        if "A" in flags:
-            tcp.ack = ack % _SEQ_MOD
-        packet = self._ether(src=mac_src, dst=mac_dst) / self._ip(src=HOST, dst=HOST) / tcp
-        if payload:
-            packet = packet / self._raw(load=payload)
-        packet.time = when
-        self.packets.append(packet)
+        bits = sum(_FLAG_BITS[flag] for flag in flags)
+        ack_number = ack % _SEQ_MOD if "A" in flags else 0
+        tcp = struct.pack("!HHIIBBHHH", sport, dport, seq % _SEQ_MOD, ack_number, 5 << 4, bits, 65535, 0, 0)
+        pseudo = _LOOPBACK + _LOOPBACK + struct.pack("!BBH", 0, socket.IPPROTO_TCP, len(tcp) + len(payload))
+        tcp_sum = self._checksum(pseudo + tcp + payload)
+        tcp = tcp[:16] + struct.pack("!H", tcp_sum) + tcp[18:]
+        total = 20 + len(tcp) + len(payload)
+        ip = struct.pack(
+            "!BBHHHBBH4s4s", 0x45, 0, total, 0, 0x4000, 64, socket.IPPROTO_TCP, 0, _LOOPBACK, _LOOPBACK
+        )
+        ip = ip[:10] + struct.pack("!H", self._checksum(ip)) + ip[12:]
+        frame = _ETHERNET_HEADER[0 if from_client else 1] + ip + tcp + payload
+        self.packets.append((when, frame))
 
     def _stream(self, entry: TranscriptEntry) -> _Stream:
         stream = self._streams.get(entry.connection)
@@ -128,20 +142,19 @@ class CaptureWriter:
         from scapy.utils import PcapWriter
 
         path.parent.mkdir(parents=True, exist_ok=True)
-        handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-        os.close(handle)
+        temporary = temporary_sibling(path)
         try:
-            writer = PcapWriter(temporary, linktype=1, sync=False)
+            writer = PcapWriter(str(temporary), linktype=1, sync=False)
             try:
-                if self.packets:
-                    writer.write(self.packets)
-                else:
-                    writer.write_header(None)
+                writer.write_header(None)
+                for when, frame in self.packets:
+                    seconds, micros = divmod(round(when * 1_000_000), 1_000_000)
+                    writer.write_packet(frame, sec=seconds, usec=micros)
             finally:
                 writer.close()
             os.replace(temporary, path)
         except BaseException:
-            Path(temporary).unlink(missing_ok=True)
+            temporary.unlink(missing_ok=True)
             raise
 
 
