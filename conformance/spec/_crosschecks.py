@@ -24,7 +24,7 @@ from conformance.spec._model import (
     SequenceSpec,
     command_name_of,
 )
-from conformance.spec._problems import Problem
+from conformance.spec._problems import RULES, Problem
 from conformance.spec._vocabulary import SAFETY_SECTIONS, STIMULUS_COMMANDS
 
 CODES = "codes.yaml"
@@ -65,6 +65,9 @@ CHECKS: dict[str, Check] = {}
 
 
 def _rule(name: str) -> Callable[[Check], Check]:
+    if name not in RULES:
+        raise ValueError(f"rule {name} is not described in RULES")
+
     def register(check: Check) -> Check:
         CHECKS[name] = check
         return check
@@ -411,6 +414,8 @@ def _payload_shape(parts: SpecParts) -> Iterator[Problem]:
 
 
 def _payload_problems(payload: PayloadModel, *, strict: bool) -> Iterator[str]:
+    # §3.2: a body is a descriptive text or comma-separated return values in a documented order; the
+    # decoder pairs each field with its type, and `values` constrains a field by name.
     if payload.text is not None:
         return
     # A reading may give only the fields as printed (e.g. Table 3's "d3 θ4"); types are optional there.
