@@ -41,6 +41,8 @@ REALTIME_CODES: dict[int, str] = {
     2218: "Conf",
     2219: "ConfTurn",
     2343: "VacuumPressure",
+    2250: "Temperature",  # online chapter only (facts §8.2 S-2); the vendor client's GetRtTemperature
+    2251: "I2t",
 }
 
 
@@ -296,7 +298,9 @@ def _geometry(robot: object) -> ScaraGeometry:
         return base
     link1 = _float(_attr(node, "link1_mm"))
     link2 = _float(_attr(node, "link2_mm"))
-    z0 = _float(_attr(node, "flange_z_at_zero_mm"))
+    z0 = _float(_attr(node, "flange_z_at_d3_zero_mm"))
+    if z0 is None:
+        z0 = _float(_attr(node, "flange_z_at_zero_mm"))
     return ScaraGeometry(
         link1 if link1 is not None else base.link1_mm,
         link2 if link2 is not None else base.link2_mm,

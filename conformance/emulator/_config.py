@@ -43,6 +43,9 @@ class EmulatorConfig:
     max_command_length: int | None = None
     #: An MVK01 vacuum and I/O module is present (else its commands answer 1044, Table 1).
     io_module_present: bool = False
+    #: Joint set at power-on: off the elbow singularity (θ2 = 0) and mid-stroke, so that moves in every
+    #: direction are possible. Where a real robot boots is wherever it was left.
+    boot_joints: JointVector = (0.0, 90.0, -50.0, 0.0)
     max_joint_speed: JointVector = DEFAULT_MAX_JOINT_SPEED
     max_joint_accel: JointVector = DEFAULT_MAX_JOINT_ACCEL
     robot_class: type[Robot] | None = None

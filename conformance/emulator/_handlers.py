@@ -259,6 +259,8 @@ FALLBACK_ARITY: dict[str, tuple[int, ...]] = {
     "ConnectionWatchdog": (1,),
 }
 TIME_SCALED_MIN = 1e-3
+#: Time the robot takes to come to a complete stop after a standstill fault (§3.3.10; not stated).
+STANDSTILL_STOP_TIME = 0.1
 
 
 class Robot(RobotCore):
@@ -268,8 +270,6 @@ class Robot(RobotCore):
     # Dispatch support
     # ----------------------------------------------------------------------------------------------
     def default_requires(self, name: str) -> frozenset[str]:
-        if name in MODULE_COMMANDS:
-            return frozenset({"module-present"})
         if name in QUEUED_FALLBACK:
             return frozenset({"activated", "not-in-error"})
         if name in ACTIVATED_ONLY:
@@ -283,13 +283,13 @@ class Robot(RobotCore):
             expected = FALLBACK_ARITY.get(name)
             if expected is not None and len(values) not in expected:
                 raise CommandRefused(1003)
-        if name in MODULE_COMMANDS and (rule is None or "module-present" not in rule.requires):
+        if name in MODULE_COMMANDS and rule is None:
             if values and name.endswith(
                 ("IoSim", "InputState", "OutputState", "IoStatus", "OutputState_Immediate")
             ):
                 if values[0] != 1:
                     raise CommandRefused(1043)
-            if not self.config.io_module_present:
+            if not name.endswith("IoSim") and not self.module_available():
                 raise CommandRefused(1044)
         if name in ("ActivateSim", "DeactivateSim") and self.activated:
             raise CommandRefused(1027)  # Table 1: simulation mode changes only while deactivated
@@ -1506,7 +1506,11 @@ class Robot(RobotCore):
     def stimulus_standstill_fault(self) -> None:
         """§3.3.10: [3085][1], motor power removed, [3085][2] once stopped; Reset → [3085][0]."""
         self.power_off_stop(3085)
-        self.set_safety_state(3085, 2)
+        self.loop.call_later(STANDSTILL_STOP_TIME, self._standstill_stopped)
+
+    def _standstill_stopped(self) -> None:
+        if self.safety[3085] == 1:
+            self.set_safety_state(3085, 2)
 
     def stimulus_minor_error(self, present: bool) -> None:
         """§3.3.11: [3087][1] (power removed, deactivated); resolved → [3087][2]; a reset → [3087][0]."""

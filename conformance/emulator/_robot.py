@@ -403,7 +403,7 @@ class RobotCore:
         self.motion.active = None
         self.motion.moving = False
         self.motion.end_of_block = True
-        self.motion.joints = ZERO_JOINTS
+        self.motion.joints = self.config.boot_joints
         self.settings = {}
         for name in self.setting_names():
             self.settings[name] = self.stored_or_default(name)
@@ -577,11 +577,13 @@ class RobotCore:
         return ",".join(str(v) for v in self.status_fields())
 
     def publish_status(self, *, force: bool = False) -> None:
-        """A fresh [2007] on control and monitoring after every state change (Table 3 chg)."""
+        """A fresh [2007] after every state change (Table 3 chg): on every monitoring connection, and on
+        the control port once SetCtrlPortMonitoring(1) copies the stream there (the vendor client's
+        way of following the state, interop notes). Unsolicited on control it would read as a reply."""
         fields = self.status_fields()
         if force or fields != self._last_status:
             self._last_status = fields
-            self.emit_state(2007, self.status_body())
+            self.emit(2007, self.status_body(), control=False, monitoring=True)
 
     # ----------------------------------------------------------------------------------------------
     # Safety signals (§3.3.2–§3.3.11)
@@ -852,6 +854,10 @@ class RobotCore:
             return f"{t},{self.format_values(self.frame('SetTrf', active=False).as_tuple())}"
         if code == 2343:
             return f"{t},{self.format_value(0.0)}"
+        if code == 2250:  # baseboard, PSU, safety MCU, then the four motors (°C)
+            return f"{t},{self.format_values((40.0, 38.0, 36.0, 35.0, 35.0, 33.0, 33.0))}"
+        if code == 2251:
+            return f"{t},{self.format_values((0.0, 0.0, 0.0, 0.0))}"
         return None
 
     def periodic_messages(self, now: float) -> list[tuple[int, str]]:
@@ -885,11 +891,14 @@ class RobotCore:
             (2189, self.format_values(self.active("SetMoveMode"))),
             (2208, f"{t},{self.elbow()}"),
             (2209, f"{t},{self.turn()}"),
-            (2228, f"{t},{self.format_values(self.frame('SetWrf', active=False).as_tuple())}"),
-            (2229, f"{t},{self.format_values(self.frame('SetTrf', active=False).as_tuple())}"),
             (3028, str(int(self.torque_limit_exceeded))),
         ]
         messages.extend((code, str(self.safety[code])) for code in SAFETY_CODES)
+        for code in (2228, 2229):  # chg and prd: when periodic, the next cycle carries them
+            if code not in self.periodic_codes():
+                body = self.realtime_body(code, now)
+                if body is not None:
+                    messages.append((code, body))
         return messages
 
     def firmware_full(self) -> str:
@@ -957,19 +966,23 @@ class RobotCore:
             requires = frozenset({"activated", "not-in-error"})
         else:
             requires = self.default_requires(name)
-        if "module-present" in requires:
-            if rule is not None and rule.args:
-                for spec, value in zip(rule.args, values, strict=False):
-                    if spec.name == "bid" and value != 1:
-                        raise CommandRefused(1043)
-            if not self.config.io_module_present:
-                raise CommandRefused(1044)
         if "activated" in requires and not self.activated:
             raise CommandRefused(1005)
         if "deactivated" in requires and self.activated:
             raise CommandRefused(1026)
         if "not-in-error" in requires and self.error:
             raise CommandRefused(1011)
+        if "module-present" in requires:
+            if rule is not None and rule.args:
+                for spec, value in zip(rule.args, values, strict=False):
+                    if spec.name == "bid" and value != 1:
+                        raise CommandRefused(1043)
+            if not self.module_available():
+                raise CommandRefused(1044)
+
+    def module_available(self) -> bool:
+        """An MVK01 is present, or simulated with SetIoSim(1,1) (OA › SetIoSim p. 328)."""
+        return self.config.io_module_present or int(self.setting_number("SetIoSim")) == 1
 
     def default_requires(self, name: str) -> frozenset[str]:
         """Preconditions of commands that commands.yaml does not describe."""

@@ -200,7 +200,22 @@ def stimulus(emulator: EmulatorThread) -> Iterator[Stimulus]:
 def activate(control: Wire) -> None:
     control.send("ActivateRobot")
     control.wait_for(2000)
-    control.wait_for(lambda m: m.code == 2007 and m.body.startswith("1,1"))
+    assert status(control)[:2] == (1, 1)
+
+
+def wait_status(
+    control: Wire, predicate: Callable[[tuple[int, ...]], bool], timeout: float = DEADLINE
+) -> None:
+    """Poll GetStatusRobot until ``predicate`` holds (each poll is a reply, not a sleep)."""
+    deadline = time.monotonic() + timeout
+    while not predicate(status(control)):
+        if time.monotonic() > deadline:
+            raise AssertionError("the status never reached the expected state")
+
+
+def wait_moving(control: Wire) -> None:
+    """Until the robot moves (eob = eom = 0)."""
+    wait_status(control, lambda fields: fields[5:] == (0, 0))
 
 
 def status(control: Wire) -> tuple[int, ...]:

@@ -99,7 +99,8 @@ def test_pose_in_the_stream_accounts_for_the_tool_frame(control: Wire, monitor: 
     activate(control)
     control.send("SetTrf(10,0,5,0)")
     control.barrier()
-    assert control.request("GetPose").body.startswith("235.")  # 125 + 100 + 10 mm along x at zero
+    # Boot joints (0, 90, -50, 0): flange at (125, 100, 150) facing +y, so the tool's x offset adds to y.
+    assert control.request("GetPose").body == "125.000000,110.000000,155.000000,90.000000"
     monitor.wait_for(
         lambda m: (
             m.code == 2229 and m.body.split(",")[1:] == ["10.000000", "0.000000", "5.000000", "0.000000"]

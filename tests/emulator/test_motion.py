@@ -8,7 +8,7 @@ import pytest
 
 from conformance.emulator import EmulatorThread
 
-from .conftest import Wire, activate, status
+from .conftest import Wire, activate, status, wait_moving
 
 
 def joints_of(control: Wire) -> list[float]:
@@ -26,7 +26,7 @@ def test_move_joints_reaches_its_target_in_simulated_real_time(control: Wire) ->
     control.send("SetJointVel(100)")
     started = time.monotonic()
     control.send("MoveJoints(20,-20,-50,45)")
-    control.wait_for(lambda m: m.code == 2007 and m.body.endswith(",0,0"))  # moving: eob = eom = 0
+    wait_moving(control)  # moving: eob = eom = 0
     control.wait_for(3012, timeout=5)
     elapsed = time.monotonic() - started
     assert joints_of(control) == pytest.approx([20, -20, -50, 45])
@@ -37,7 +37,7 @@ def test_move_joints_reaches_its_target_in_simulated_real_time(control: Wire) ->
 def test_slower_joint_velocity_makes_a_longer_move(control: Wire) -> None:
     activate(control)
     durations = []
-    for velocity, target in ((100, 20), (10, 0)):
+    for velocity, target in ((100, 20), (4, 0)):
         control.send(f"SetJointVel({velocity})")
         started = time.monotonic()
         control.send(f"MoveJoints({target},0,0,0)")
@@ -53,7 +53,7 @@ def test_move_lin_follows_a_straight_line(control: Wire) -> None:
     control.wait_for(3012)
     start = pose_of(control)
     control.send("SetCartLinVel(200)")
-    control.send("MoveLin(150,100,-20,30)")
+    control.send("MoveLin(150,100,130,30)")
     samples = []
     deadline = time.monotonic() + 5
     while time.monotonic() < deadline:
@@ -61,7 +61,7 @@ def test_move_lin_follows_a_straight_line(control: Wire) -> None:
         if status(control)[5] == 1:
             break
     end = pose_of(control)
-    assert end == pytest.approx([150, 100, -20, 30], abs=1e-3)
+    assert end == pytest.approx([150, 100, 130, 30], abs=1e-3)
     for x, y, _z, _g in samples:
         # Every sampled point lies on the segment start → end (2D cross product ≈ 0).
         cross = (end[0] - start[0]) * (y - start[1]) - (end[1] - start[1]) * (x - start[0])
@@ -109,7 +109,7 @@ def test_pause_motion_stops_the_robot_and_resume_finishes_the_move(control: Wire
     activate(control)
     control.send("SetJointVel(10)")
     control.send("MoveJoints(60,0,0,0)")
-    control.wait_for(lambda m: m.code == 2007 and m.body.endswith(",0,0"))
+    wait_moving(control)
     control.send("PauseMotion")
     replies = control.collect_until(3004)
     assert 2042 in [m.code for m in replies]
@@ -218,7 +218,7 @@ def test_connection_drop_while_moving_raises_3086(emulator: EmulatorThread, moni
     activate(first)
     first.send("SetJointVel(5)")
     first.send("MoveJoints(60,0,0,0)")
-    first.wait_for(lambda m: m.code == 2007 and m.body.endswith(",0,0"))
+    wait_moving(first)
     first.close()
     assert monitor.wait_for(lambda m: m.code == 3086 and m.body == "1").body == "1"
     second = Wire(emulator.control_port)

@@ -6,7 +6,7 @@ import pytest
 
 from conformance.emulator import EmulatorThread
 
-from .conftest import Stimulus, Wire, activate, status
+from .conftest import Stimulus, Wire, activate, status, wait_moving
 
 
 def state_message(code: int, value: int):  # type: ignore[no-untyped-def]
@@ -17,7 +17,7 @@ def start_moving(control: Wire) -> None:
     control.send("SetJointVel(5)")
     control.send("MoveJoints(60,0,0,0)")
     control.send("SetCheckpoint(77)")
-    control.wait_for(lambda m: m.code == 2007 and m.body.endswith(",0,0"))
+    wait_moving(control)
 
 
 def test_estop_deactivates_and_needs_release_reset_and_activation(control: Wire, stimulus: Stimulus) -> None:

@@ -19,12 +19,12 @@ def test_mecademicpy_runs_a_whole_session_against_the_emulator(emulator: Emulato
         robot.WaitActivated(timeout=5)
         robot.SetJointVel(100)
         robot.MoveJoints(20, -20, -50, 45)
-        robot.MoveLin(150, 100, -20, 30)
+        robot.MoveLin(150, 100, 130, 30)
         robot.WaitIdle(timeout=10)
         joints = robot.GetRtTargetJointPos(synchronous_update=True, timeout=5)
         pose = robot.GetRtTargetCartPos(synchronous_update=True, timeout=5)
-        assert [round(v, 3) for v in pose[:3]] == [150.0, 100.0, -20.0]
-        assert joints[2] == pytest.approx(-20.0)
+        assert [round(v, 3) for v in pose[:3]] == [150.0, 100.0, 130.0]
+        assert joints[2] == pytest.approx(-70.0)  # z = 200 mm flange height + d3
 
         robot.SetCheckpoint(7).wait(timeout=5)
 
