@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import re
-from collections.abc import Mapping
+from collections.abc import Collection, Mapping
 from typing import TYPE_CHECKING, Any
 
 from conformance.checks._findings import Deviation, Finding, Note
@@ -246,12 +246,15 @@ def sent_on_documented_port(
     codes: Mapping[int, CodeSpec],
     control_port_monitoring: bool = False,
     transcript: tuple[TranscriptEntry, ...] = (),
+    reply_codes: Collection[int] = (),
 ) -> list[Finding]:
     """A message comes only on a port its code is documented for; a code outside the tables is a note.
 
     §3.2.1: Table 1 errors are "sent on the control port"; §3.2.2 Table 2 lists control-port responses;
     §3.2.3 Table 3 the monitoring port. After ``SetCtrlPortMonitoring(1)`` the monitoring data is copied to
-    the control port (§3.1.2 note), so monitoring codes are documented there too.
+    the control port (§3.1.2 note), so monitoring codes are documented there too; so is a code that
+    commands.yaml names as a command's reply (``reply_codes``). A port only another reading gives
+    (errata) is a note.
     """
     message = observed.message
     if message is None:
@@ -271,6 +274,18 @@ def sent_on_documented_port(
     ports = set(spec.ports)
     if port in ports or (port != MONITORING and control_port_monitoring and MONITORING in ports):
         return []
+    if port != MONITORING and message.code in set(reply_codes):
+        return []
+    for reading in getattr(spec, "readings", ()) or ():
+        if port in tuple(_get(reading, "ports") or ()):
+            return [
+                Note(
+                    spec.id,
+                    spec.section,
+                    f"{message} on the {port} port",
+                    f"[{message.code}] on the {port} port follows another reading: {_get(reading, 'source')}",
+                )
+            ]
     return [
         Deviation(
             spec.id,
@@ -332,12 +347,18 @@ def _reading_payload(reading: Any, chosen: PayloadSpec) -> PayloadSpec | None:
         )
     if len(types) != len(fields):
         return None
+    own_values = _get(payload, "values")
+    values = (
+        {str(k): tuple(int(v) for v in vs) for k, vs in dict(own_values).items()}
+        if own_values
+        else chosen.values
+    )
     return PayloadSpec(
         fields,
         types,
         repeat=bool(_get(payload, "repeat") or False),
         min_count=int(_get(payload, "min_count") or 0),
-        values=chosen.values,
+        values=values,
     )
 
 

@@ -205,6 +205,8 @@ def end_of_cycle_last(
     seen twice without a [2230] between means a cycle was never closed.
     """
     periodic = periodic_codes(codes)
+    # chg+prd codes (2228, 2229) may also come on change, between cycles: they cannot repeat wrongly.
+    periodic_only = {code for code in periodic if not codes[code].chg}
     closed_at: int | None = None
     since_close: set[int] = set()
     late: list[str] = []
@@ -224,7 +226,7 @@ def end_of_cycle_last(
         stamp = timestamp_of(message, codes.get(message.code))
         if closed_at is not None and stamp is not None and stamp <= closed_at:
             late.append(f"{message} after [2230][{closed_at}]")
-        if message.code in since_close:
+        if message.code in since_close and message.code in periodic_only:
             unclosed.append(f"[{message.code}] twice without [2230] between")
         since_close.add(message.code)
     findings: list[Finding] = []

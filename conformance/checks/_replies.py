@@ -31,6 +31,8 @@ DEACTIVATION_NEEDED = 1026  # Table 1: "The robot must be deactivated in order t
 SIM_NEEDS_DEACTIVATION = 1027  # Table 1: simulation mode only while deactivated.
 COMMAND_SUCCESSFUL = 2085  # Table 2 and the CC / RC chapter introductions: generic success.
 COMMAND_TOO_LONG = 3003  # Table 1: "Command has reached the maximum length."
+IO_BANK_ABSENT = 1043  # Table 1: "The specified IO bank is not present on this robot" (bid other than 1).
+NO_IO_MODULE = 1044  # Table 1: "There is no vacuum module present on this robot." (MVK01 commands)
 ANOTHER_USER = 3001  # Table 1: "Another user is already connected, closing connection."
 
 # Categories whose chapter introduction says a command returns its own reply or the generic [2085].
@@ -58,6 +60,10 @@ def generic_codes(command: CommandSpec) -> dict[int, str]:
         generic[IN_ERROR] = "Table 1 / §3.3.1: the robot is in error"
     if "deactivated" in requires:
         generic[DEACTIVATION_NEEDED] = "Table 1: the robot must be deactivated"
+    if command.category == "accessory" and is_for_mcs500(command):
+        generic[NO_IO_MODULE] = "Table 1: no MVK01 vacuum and I/O module present or simulated"
+        if any(arg.name == "bid" for arg in command.args):
+            generic[IO_BANK_ABSENT] = "Table 1: the I/O bank is not present"
     if command.category in _GENERIC_SUCCESS_CATEGORIES or (
         command.category == "workzone" and command.name.startswith("Set")
     ):
@@ -151,16 +157,20 @@ def invalid_argument_rejected(
     reply: RobotMessage | None,
     joint_argument: bool = False,
     transcript: tuple[TranscriptEntry, ...] = (),
+    range_error: int | None = None,
 ) -> list[Finding]:
     """A command with a wrong number of arguments or an out-of-range value is refused with [1003].
 
     Table 1: "[1003][Argument error.] Wrong number of arguments or invalid input (e.g., the argument is
     out of range)". A joint position outside the limits may instead get the command's own [1007] (Table
-    1, MoveJoints page) when ``joint_argument`` is true.
+    1, MoveJoints page) when ``joint_argument`` is true; an argument whose spec names its own
+    ``range_error`` (e.g. [1043] for an I/O bank other than 1) may get that code.
     """
     expected = {ARGUMENT_ERROR}
     if joint_argument and JOINT_OVER_LIMIT in tuple(command.errors or ()):
         expected.add(JOINT_OVER_LIMIT)
+    if range_error is not None:
+        expected.add(range_error)
     return _refused_with(command.id, command.section, sent, reply, expected, "an argument error", transcript)
 
 
@@ -252,6 +262,8 @@ def precondition_refusal(
     stated = bool(expected & errors) or (unmet == "not-in-error" and command.execution == "queued")
     if unmet == "deactivated" and "deactivated" in tuple(command.requires or ()):
         stated = True  # Table 1 defines [1026] for exactly this case
+    if reply is not None and reply.code == NO_IO_MODULE and "module-present" in tuple(command.requires or ()):
+        return [_module_absent(command, reply, unmet)]
     findings = _refused_with(
         command.id,
         command.section,
@@ -285,6 +297,8 @@ def refused_in_error_mode(
     §3.3.1: while in error mode the robot "responds with the message [1011][The robot is in error.] until
     it receives a ResetError command"; the command pages let data requests run in any state (I-16).
     """
+    if reply is not None and reply.code == NO_IO_MODULE and "module-present" in tuple(command.requires or ()):
+        return [_module_absent(command, reply, "not-in-error")]
     if command.execution == "queued" or command.category == "motion":
         return _refused_with(
             command.id,
@@ -521,6 +535,16 @@ def _refused_with(
             transcript,
         )
     ]
+
+
+def _module_absent(command: CommandSpec, reply: RobotMessage, unmet: str) -> Note:
+    return Note(
+        command.id,
+        command.section,
+        str(reply),
+        f"{command.name}: no I/O module and the precondition '{unmet}' unmet at once; which refusal comes "
+        "first is not stated",
+    )
 
 
 def _errata_of(command: CommandSpec) -> str:
