@@ -1,0 +1,560 @@
+"""Cases for every command of specs/commands.yaml: accepted in its state, refused when a precondition is
+unmet, wrong arity, boundary-outside arguments (Table 1: 1003 / 1005 / 1011 / 1026; facts §2)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
+
+from conformance.checks import (
+    Deviation,
+    Note,
+    invalid_argument_rejected,
+    is_for_mcs500,
+    precondition_refusal,
+    refused_in_error_mode,
+    reply_code_documented,
+    status_after_command,
+    values_of,
+)
+from conformance.protocol import parse_float
+from conformance.suite._arguments import (
+    InvalidValue,
+    invalid_values,
+    invocation,
+    valid_args,
+    wrong_arity,
+)
+from conformance.suite._cases import make_case
+from conformance.suite._driver import Driver, Exchange
+from conformance.suite._errors import enter_error_mode, leave_error_mode
+from conformance.suite._extras import command_extra, is_disruptive, open_keys
+from conformance.suite._motion_plan import CARTESIAN_MOVES, MotionPlanner
+
+if TYPE_CHECKING:
+    from conformance.engine import Case, CaseContext
+    from conformance.spec import CommandSpec, SpecSet
+
+#: Commands that would overwrite or run an offline program: sent to emulators only.
+PROGRAM_COMMANDS = frozenset({"StartSaving", "StopSaving", "StartProgram"})
+#: The barrier the suite itself relies on; its own case is the barrier working at all.
+BARRIER_COMMAND = "SyncCmdQueue"
+#: State the robot must be in before an accepted command really does something.
+STATE_BEFORE = {
+    "ActivateRobot": False,
+    "DeactivateRobot": True,
+    "ActivateSim": False,
+    "DeactivateSim": False,
+}
+#: [2007] fields after a command succeeds (RT › GetStatusRobot; RC pages; facts §4).
+STATUS_AFTER: dict[str, dict[str, int | None]] = {
+    "ActivateRobot": {"as": 1, "es": 0},
+    "DeactivateRobot": {"as": 0},
+    "DeactivateSim": {"sm": 0},
+    "ResetError": {"es": 0},
+    "PauseMotion": {"pm": 1},
+    "ResumeMotion": {"pm": 0},
+    "ClearMotion": {"pm": 1},
+}
+#: Follow-up commands that undo what an accepted command did (beyond settings with a readback).
+UNDO: dict[str, tuple[str, ...]] = {
+    "ActivateSim": ("DeactivateSim()",),
+    "ConnectionWatchdog": ("ConnectionWatchdog(0)",),
+    "CreateVariable": ("DeleteVariable(conformance.v1)",),
+    "SetCtrlPortMonitoring": ("SetCtrlPortMonitoring(0)",),
+    "TcpDump": ("TcpDumpStop()",),
+    "PauseMotion": ("ResumeMotion()",),
+    "ClearMotion": ("ResumeMotion()",),
+    "StartSaving": ("StopSaving()",),
+}
+#: Arguments the suite uses instead of the example (the example would be unsafe or disruptive).
+SAFE_ARGS: dict[str, tuple[str, ...]] = {
+    # Armed for long enough that the case always cancels it first (RC › ConnectionWatchdog).
+    "ConnectionWatchdog": ("30",),
+    "TcpDump": ("1",),
+    "LogTrace": ("meca-conformance",),
+}
+#: Setup commands run before the accepted form (so that the command has something to act on).
+SETUP: dict[str, tuple[str, ...]] = {
+    "DeleteVariable": ("CreateVariable(conformance.v1,1)",),
+    "GetVariable": ("CreateVariable(conformance.v1,1)",),
+    "SetVariable": ("CreateVariable(conformance.v1,1)",),
+}
+CLEANUP: dict[str, tuple[str, ...]] = {
+    "GetVariable": ("DeleteVariable(conformance.v1)",),
+    "SetVariable": ("DeleteVariable(conformance.v1)",),
+}
+
+
+def _queued(command: CommandSpec) -> bool:
+    return command.execution == "queued" or command.category == "motion"
+
+
+def _markers(command: CommandSpec, *extra: str) -> list[str]:
+    markers = ["command", *extra]
+    if _queued(command) and command.category == "motion":
+        markers.append("motion")
+    return markers
+
+
+def _needs(command: CommandSpec, *extra: str) -> list[str]:
+    needs = list(extra)
+    if _queued(command):
+        needs.append("motion")
+    if "deactivated" in command.requires:
+        needs.append("deactivation")
+    return needs
+
+
+def _state_for(command: CommandSpec) -> bool | None:
+    if command.name in STATE_BEFORE:
+        return STATE_BEFORE[command.name]
+    if "activated" in command.requires:
+        return True
+    if "deactivated" in command.requires:
+        return False
+    return None
+
+
+def _skip_reason(specs: SpecSet, command: CommandSpec, ctx: CaseContext) -> str | None:
+    if is_disruptive(specs, command):
+        return f"{command.name} closes or disables the TCP/IP link: the suite never sends it"
+    if command.name == "RebootRobot":
+        return "RebootRobot restarts the robot: the suite never sends it"
+    if command.name in PROGRAM_COMMANDS and not ctx.target.emulated:
+        return f"{command.name} would overwrite or run an offline program on the robot"
+    return None
+
+
+def _arguments(specs: SpecSet, command: CommandSpec) -> list[str]:
+    if command.name in SAFE_ARGS:
+        return list(SAFE_ARGS[command.name])
+    return valid_args(specs, command)
+
+
+def _prepare(driver: Driver, command: CommandSpec, state: bool | None) -> None:
+    driver.known_state(activated=state)
+    for text in SETUP.get(command.name, ()):
+        driver.exchange(text)
+
+
+def _undo(driver: Driver, command: CommandSpec, exchange: Exchange | None) -> None:
+    for text in (*UNDO.get(command.name, ()), *CLEANUP.get(command.name, ())):
+        driver.exchange(text)
+
+
+def _expected_status(driver: Driver, command: CommandSpec, args: Sequence[str]) -> dict[str, int | None]:
+    expected = dict(STATUS_AFTER.get(command.name, {}))
+    if command.name == "ActivateSim":
+        mode = args[0] if args else None
+        if mode is None:
+            reply = driver.exchange("GetSimModeCfg()").message
+            mode = values_of(reply)[0] if reply is not None and reply.code == 2187 and reply.body else None
+        if mode is not None and mode.lstrip("-").isdigit():
+            expected["sm"] = int(mode)
+    return expected
+
+
+def _same_value(sent: str, read: str) -> bool:
+    a, b = parse_float(sent), parse_float(read)
+    if a is not None and b is not None:
+        return math.isclose(a, b, rel_tol=1e-6, abs_tol=1e-6)
+    return sent.strip() == read.strip()
+
+
+def _readback_findings(
+    command: CommandSpec, sent: Sequence[str], read: Sequence[str] | None
+) -> list[Deviation]:
+    if read is None:
+        return [
+            Deviation(
+                command.id,
+                command.section,
+                f"{command.readback} reads back {list(sent)}",
+                "no readable reply",
+                f"the value set by {command.name} could not be read back",
+            )
+        ]
+    if command.variadic:
+        return []  # compared by the monitoring cases (the set reported by [2117])
+    if command.readback and command.readback.startswith("GetRt"):
+        return []  # real-time states (outputs, vacuum) follow with a delay: judged by their own cases
+    compared = list(read[: len(sent)])
+    if len(compared) < len(sent) or not all(_same_value(s, r) for s, r in zip(sent, compared, strict=False)):
+        return [
+            Deviation(
+                command.id,
+                command.section,
+                f"{command.readback} reads back {list(sent)}",
+                f"{list(read)}",
+                f"the value read back after {command.name} differs from the value set",
+            )
+        ]
+    return []
+
+
+def _read_back(driver: Driver, command: CommandSpec, args: Sequence[str]) -> list[str] | None:
+    """The value read back; user joint limits read back only while enabled (DR › GetJointLimits p. 237)."""
+    if command.name != "SetJointLimits":
+        return driver.read_setting(command, args)
+    config = driver.exchange("GetJointLimitsCfg()").message
+    previous = values_of(config)[0] if config is not None and config.code == 2094 and config.body else "0"
+    driver.exchange("SetJointLimitsCfg(1)")
+    try:
+        return driver.read_setting(command, args)
+    finally:
+        driver.exchange(f"SetJointLimitsCfg({previous})")
+
+
+def _replies_by_arg(specs: SpecSet, command: CommandSpec, args: Sequence[str]) -> set[int] | None:
+    table = command_extra(specs, command, "replies_by_arg")
+    if not isinstance(table, dict):
+        return None
+    for index, arg in enumerate(command.args):
+        mapping = table.get(arg.name)
+        if isinstance(mapping, dict) and index < len(args):
+            codes = mapping.get(str(args[index]).strip())
+            if codes is not None:
+                return {int(code) for code in codes}
+    return None
+
+
+def _judge_reply(driver: Driver, command: CommandSpec, exchange: Exchange, args: Sequence[str]) -> bool:
+    """Judge the reply of an accepted command; True when it was a success (not a refusal)."""
+    specs = driver.specs
+    message = exchange.message
+    if message is None:
+        if command.replies and not _queued(command):
+            finding = Deviation(
+                command.id,
+                command.section,
+                f"a reply among {sorted(command.replies)}",
+                "no reply before the barrier",
+                f"{command.name} was not answered",
+                exchange.transcript,
+            )
+            if "replies" in open_keys(specs, command):
+                driver.report(Note(command.id, command.section, "no reply", finding.message))
+            else:
+                driver.report(finding)
+        return True
+    driver.exercise(f"CODE-{message.code}")
+    driver.judge(reply_code_documented, command, message, specs.codes, exchange.transcript)
+    refused = "error" in (specs.codes[message.code].tables if message.code in specs.codes else ("error",))
+    by_arg = _replies_by_arg(specs, command, args)
+    if not refused and by_arg is not None and message.code not in by_arg:
+        driver.report(
+            Deviation(
+                command.id,
+                command.section,
+                f"[{'] or ['.join(str(c) for c in sorted(by_arg))}] for {invocation(command.name, args)}",
+                str(message),
+                f"{command.name} answered with the reply of another argument value",
+                exchange.transcript,
+            )
+        )
+    return not refused
+
+
+def accepted_case(specs: SpecSet, command: CommandSpec) -> Case:
+    state = _state_for(command)
+
+    def run(ctx: CaseContext) -> None:
+        reason = _skip_reason(specs, command, ctx)
+        if reason is not None:
+            ctx.skip(reason)
+        driver = Driver(ctx)
+        _prepare(driver, command, state)
+        planner = MotionPlanner(driver) if command.category == "motion" else None
+        if planner is not None and command.name in CARTESIAN_MOVES:
+            planner.working_posture()
+        args = planner.moving_args(command) if planner is not None else _arguments(specs, command)
+        before = driver.read_setting(command, args)
+        text = invocation(command.name, args)
+        exchange: Exchange | None = None
+        try:
+            exchange = driver.exchange(text, timeout=15.0 if command.name in STATE_BEFORE else 5.0)
+            success = _judge_reply(driver, command, exchange, args)
+            if planner is not None and success:
+                planner.await_completion(exchange)
+            if command.readback == "GetStatusRobot" or command.name in STATUS_AFTER:
+                expected = _expected_status(driver, command, args)
+                if success and expected:
+                    driver.judge(
+                        status_after_command,
+                        driver.status_message(),
+                        expected,
+                        command.id,
+                        command.section,
+                        text,
+                    )
+            elif success and command.readback and command.readback != "GetStatusRobot":
+                read = _read_back(driver, command, args)
+                driver.report(*_readback_findings(command, args, read))
+        finally:
+            _undo(driver, command, exchange)
+            driver.restore_setting(command, before)
+            if planner is not None:
+                planner.return_home()
+
+    planned = (invocation(command.name, valid_args(specs, command)),)
+    return make_case(
+        specs,
+        command.id,
+        f"{command.name} is accepted in the state its page requires",
+        run,
+        section=command.section,
+        markers=_markers(command),
+        needs=_needs(command),
+        planned=planned,
+    )
+
+
+def other_robot_case(specs: SpecSet, command: CommandSpec) -> Case:
+    """A Meca500-only command sent to an MCS500: the spec's ``other_robot_replies``, else a note."""
+
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        driver.known_state(activated=None)
+        text = invocation(command.name, _arguments(specs, command))
+        exchange = driver.exchange(text)
+        if exchange.message is None:
+            driver.report(
+                Note(command.id, command.section, "no reply", f"an MCS500 did not answer {command.name}")
+            )
+            return
+        driver.judge(reply_code_documented, command, exchange.message, specs.codes, exchange.transcript)
+
+    return make_case(
+        specs,
+        command.id,
+        f"{command.name} (Meca500 only) gets what an MCS500 answers",
+        run,
+        section=command.section,
+        markers=["command"],
+        needs=["motion"] if _queued(command) else [],
+    )
+
+
+def not_activated_case(specs: SpecSet, command: CommandSpec) -> Case:
+    def run(ctx: CaseContext) -> None:
+        reason = _skip_reason(specs, command, ctx)
+        if reason is not None:
+            ctx.skip(reason)
+        driver = Driver(ctx)
+        driver.known_state(activated=False)
+        args = (
+            _arguments(specs, command)
+            if command.category != "motion"
+            else MotionPlanner(driver).still_args(command)
+        )
+        before = driver.read_setting(command, args)
+        exchange = driver.exchange(invocation(command.name, args))
+        try:
+            driver.judge(precondition_refusal, command, "activated", exchange.message, exchange.transcript)
+        finally:
+            if exchange.message is None or exchange.message.code != 1005:
+                driver.restore_setting(command, before)
+                if _queued(command):
+                    driver.known_state(activated=True)  # ClearMotion whatever was wrongly queued
+
+    return make_case(
+        specs,
+        f"{command.id}/not-activated",
+        f"{command.name} is refused with [1005] while the robot is not activated",
+        run,
+        requirements=["CODE-1005"],
+        section=command.section,
+        markers=_markers(command),
+        needs=_needs(command, "deactivation"),
+    )
+
+
+def needs_deactivation_case(specs: SpecSet, command: CommandSpec) -> Case:
+    def run(ctx: CaseContext) -> None:
+        reason = _skip_reason(specs, command, ctx)
+        if reason is not None:
+            ctx.skip(reason)
+        driver = Driver(ctx)
+        driver.known_state(activated=True)
+        args = _arguments(specs, command)
+        before = driver.read_setting(command, args)
+        if before is not None and not command.variadic and len(before) >= len(args) and "*" not in before:
+            args = list(before[: len(args)])  # the current value: harmless should the robot accept it
+        exchange = driver.exchange(invocation(command.name, args))
+        try:
+            driver.judge(precondition_refusal, command, "deactivated", exchange.message, exchange.transcript)
+        finally:
+            message = exchange.message
+            if message is None or message.code not in (1026, 1027):
+                _undo(driver, command, exchange)
+                driver.restore_setting(command, before)
+
+    return make_case(
+        specs,
+        f"{command.id}/needs-deactivation",
+        f"{command.name} is refused with [1026] while the robot is activated",
+        run,
+        requirements=["CODE-1026"],
+        section=command.section,
+        markers=_markers(command),
+        needs=_needs(command),
+    )
+
+
+def in_error_case(specs: SpecSet, command: CommandSpec) -> Case:
+    def run(ctx: CaseContext) -> None:
+        reason = _skip_reason(specs, command, ctx)
+        if reason is not None:
+            ctx.skip(reason)
+        driver = Driver(ctx)
+        driver.known_state(activated=True)
+        args = (
+            MotionPlanner(driver).still_args(command)
+            if command.category == "motion"
+            else _arguments(specs, command)
+        )
+        enter_error_mode(driver)
+        try:
+            exchange = driver.exchange(invocation(command.name, args))
+            driver.judge(refused_in_error_mode, command, exchange.message, exchange.transcript)
+        finally:
+            leave_error_mode(driver)
+
+    return make_case(
+        specs,
+        f"{command.id}/in-error",
+        f"{command.name} is refused with [1011] while the robot is in error mode",
+        run,
+        requirements=["PROTO-ERROR-MODE-REFUSE-1011", "CODE-1011"],
+        section=command.section,
+        markers=[*_markers(command), "error-mode"],
+        needs=_needs(command, "stimulus:fault"),
+    )
+
+
+def arity_case(specs: SpecSet, command: CommandSpec) -> Case | None:
+    base = valid_args(specs, command)
+    wrong = wrong_arity(specs, command, base)
+    if wrong is None:
+        return None
+    state = _state_for(command)
+
+    def run(ctx: CaseContext) -> None:
+        reason = _skip_reason(specs, command, ctx)
+        if reason is not None:
+            ctx.skip(reason)
+        driver = Driver(ctx)
+        _prepare(driver, command, state)
+        args = list(wrong)
+        if command.category == "motion":
+            safe = MotionPlanner(driver).still_args(command)
+            args = (safe + ["0"] * len(args))[: len(args)]
+        before = driver.read_setting(command, base)
+        text = invocation(command.name, args)
+        exchange = driver.exchange(text)
+        try:
+            driver.judge(
+                invalid_argument_rejected, command, text, exchange.message, False, exchange.transcript
+            )
+        finally:
+            if exchange.message is None or exchange.message.code != 1003:
+                _undo(driver, command, exchange)
+                driver.restore_setting(command, before)
+                if _queued(command):
+                    driver.known_state(activated=True)
+            for cleanup in CLEANUP.get(command.name, ()):
+                driver.exchange(cleanup)
+
+    return make_case(
+        specs,
+        f"{command.id}/arity",
+        f"{command.name} with {len(wrong)} argument(s) is refused with [1003]",
+        run,
+        requirements=["PROTO-ARGUMENT-ERROR", "CODE-1003"],
+        section=command.section,
+        markers=_markers(command),
+        needs=_needs(command),
+    )
+
+
+def range_case(specs: SpecSet, command: CommandSpec, invalid: InvalidValue, suffix: str) -> Case:
+    state = _state_for(command)
+    base = valid_args(specs, command)
+
+    def run(ctx: CaseContext) -> None:
+        reason = _skip_reason(specs, command, ctx)
+        if reason is not None:
+            ctx.skip(reason)
+        driver = Driver(ctx)
+        _prepare(driver, command, state)
+        args = list(base)
+        while len(args) <= invalid.index:
+            args.append("0")
+        args[invalid.index] = invalid.value
+        before = driver.read_setting(command, base)
+        text = invocation(command.name, args)
+        exchange = driver.exchange(text)
+        try:
+            driver.judge(
+                invalid_argument_rejected,
+                command,
+                text,
+                exchange.message,
+                invalid.joint,
+                exchange.transcript,
+                command.args[invalid.index].range_error,
+            )
+        finally:
+            message = exchange.message
+            if message is None or "error" not in getattr(specs.codes.get(message.code), "tables", ("error",)):
+                _undo(driver, command, exchange)
+                driver.restore_setting(command, before)
+            for cleanup in CLEANUP.get(command.name, ()):
+                driver.exchange(cleanup)
+
+    arg = command.args[invalid.index]
+    return make_case(
+        specs,
+        f"{command.id}/range-{arg.name}-{suffix}",
+        f"{command.name} with {arg.name} {invalid.why} ({invalid.value}) is refused with [1003]",
+        run,
+        requirements=["PROTO-ARGUMENT-ERROR", "CODE-1003"],
+        section=command.section,
+        markers=_markers(command),
+        needs=_needs(command),
+    )
+
+
+def command_cases(specs: SpecSet) -> list[Case]:
+    """Every command's cases, in spec order."""
+    cases: list[Case] = []
+    for command in specs.commands.values():
+        if command.name == BARRIER_COMMAND:
+            cases.append(accepted_case(specs, command))
+            continue
+        if not is_for_mcs500(command):
+            cases.append(other_robot_case(specs, command))
+            continue
+        cases.append(accepted_case(specs, command))
+        requires = set(command.requires)
+        if "activated" in requires:
+            cases.append(not_activated_case(specs, command))
+        if "deactivated" in requires:
+            cases.append(needs_deactivation_case(specs, command))
+        if "not-in-error" in requires:
+            cases.append(in_error_case(specs, command))
+        arity = arity_case(specs, command)
+        if arity is not None:
+            cases.append(arity)
+        seen: dict[str, int] = {}
+        for invalid in invalid_values(specs, command):
+            slug = invalid.slug
+            seen[slug] = seen.get(slug, 0) + 1
+            suffix = slug if seen[slug] == 1 else f"{slug}-{seen[slug]}"
+            cases.append(range_case(specs, command, invalid, suffix))
+    return cases
+
+
+CaseFactory = Callable[["SpecSet"], list["Case"]]

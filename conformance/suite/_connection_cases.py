@@ -1,0 +1,519 @@
+"""Connection and framing cases: banners, one control client, several monitoring clients, terminators,
+the silent prefix, over-long commands, the bare-name form, unknown and malformed commands (§3, §3.1)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
+from conformance.checks import (
+    Deviation,
+    Note,
+    banner_received,
+    equivalent_reply,
+    message_framing,
+    overlong_command_rejected,
+    second_control_connection_refused,
+    status_after_command,
+    syntax_error_rejected,
+    unknown_command_rejected,
+)
+from conformance.suite._cases import make_case
+from conformance.suite._driver import Driver
+from conformance.transport import ControlChannel, DeadlineExceeded, LinkError, MonitoringChannel
+
+if TYPE_CHECKING:
+    from conformance.engine import Case, CaseContext
+    from conformance.protocol import RobotMessage
+    from conformance.spec import SpecSet
+
+#: How long a new connection may take to say something (banner) before it counts as silent.
+FIRST_MESSAGE_WAIT_S = 3.0
+UNKNOWN_COMMAND = "MecaConformanceNoSuchCommand()"
+#: §3.1.3 / Table 1 [1002]: a parenthesis omitted (GetJointLimits runs in any state, changes nothing).
+SYNTAX_ERROR = "GetJointLimits(1"
+
+
+def _rule(specs: SpecSet, rule_id: str) -> tuple[str, str]:
+    requirement = specs.requirements.get(rule_id)
+    return rule_id, requirement.section if requirement is not None else ""
+
+
+def _raw_control(driver: Driver) -> ControlChannel:
+    """A control connection that does not wait for the banner (to observe what comes first)."""
+    target = driver.ctx.target
+    return ControlChannel.connect(
+        target.host, target.control_port, driver.ctx.recorder, driver.ctx.connect_timeout, read_banner=False
+    )
+
+
+def _first_message(channel: ControlChannel | MonitoringChannel, timeout: float) -> RobotMessage | None:
+    try:
+        return channel.wait_for(lambda _r: True, timeout=timeout).message
+    except (DeadlineExceeded, LinkError):
+        return None
+
+
+def _received_bytes(driver: Driver, mark: int, channel: str, port: int) -> bytes:
+    return b"".join(
+        e.data
+        for e in driver.transcript_since(mark)
+        if e.channel == channel and e.direction == "rx" and e.port == port
+    )
+
+
+def banner_control_case(specs: SpecSet) -> Case:
+    requirement, section = _rule(specs, "PROTO-BANNER")
+
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        ctx.release_control()
+        mark = ctx.recorder.mark()
+        channel = _raw_control(driver)
+        try:
+            first = _first_message(channel, driver.wait_s(FIRST_MESSAGE_WAIT_S))
+            stream = _received_bytes(driver, mark, "control", ctx.target.control_port)
+            transcript = driver.transcript_since(mark)
+            driver.judge(message_framing, stream, "control", transcript)
+            if first is None and b"[3000]" in stream:
+                return  # a banner that is there but not NUL-terminated: the framing deviation says it
+            driver.judge(banner_received, requirement, section, "control", first, None, transcript)
+            _banner_text_note(driver, first)
+            if first is not None and first.code == 3000:
+                # Table 2: "Sent only at initial connection" — not again on the same connection.
+                exchange = driver.exchange("GetStatusRobot()", channel=channel)
+                again = [m for m in exchange.robot_messages() if m.code == 3000]
+                if again:
+                    driver.report(
+                        Deviation(
+                            requirement,
+                            section,
+                            "[3000] once per connection, at connection time",
+                            str(again[0]),
+                            "the banner was sent again on the same control connection",
+                            exchange.transcript,
+                        )
+                    )
+        finally:
+            channel.close()
+
+    return make_case(
+        specs,
+        "PROTO-BANNER/control",
+        "A new control connection gets the banner [3000] first, once",
+        run,
+        requirements=["PROTO-BANNER-FIRST", "PROTO-BANNER-TEXT", "PROTO-MESSAGE-NUL", "PROTO-CONTROL-PORT"],
+        markers=["connection"],
+    )
+
+
+def _banner_text_note(driver: Driver, first: RobotMessage | None) -> None:
+    pattern = driver.specs.robot.banner
+    if first is None or first.code != 3000 or pattern is None:
+        return
+    if not driver.specs.robot.banner_matches(first.body):
+        requirement, section = _rule(driver.specs, "PROTO-BANNER-TEXT")
+        driver.report(Note(requirement, section, str(first), f"banner text does not match {pattern!r}"))
+
+
+def banner_monitoring_case(specs: SpecSet) -> Case:
+    requirement, section = _rule(specs, "PROTO-BANNER")
+
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        mark = ctx.recorder.mark()
+        monitor = ctx.open_monitor()
+        first = _first_message(monitor, driver.wait_s(FIRST_MESSAGE_WAIT_S))
+        try:
+            monitor.wait_until(
+                lambda ms: sum(1 for m in ms if m.code == 2230) >= 2, timeout=driver.wait_s(2.0)
+            )
+        except DeadlineExceeded:
+            pass  # framing and period are judged below and by the monitoring cases
+        stream = _received_bytes(driver, mark, "monitor", ctx.target.monitor_port)
+        transcript = driver.transcript_since(mark)
+        driver.judge(message_framing, stream, "monitor", transcript)
+        if first is None and b"[3000]" in stream:
+            return
+        driver.judge(banner_received, requirement, section, "monitoring", first, None, transcript)
+        _banner_text_note(driver, first)
+
+    return make_case(
+        specs,
+        "PROTO-BANNER/monitoring",
+        "A new monitoring connection gets the banner [3000] first",
+        run,
+        requirements=["PROTO-BANNER-FIRST", "PROTO-MESSAGE-NUL", "PROTO-MONITOR-PORT"],
+        markers=["connection", "monitoring"],
+    )
+
+
+def second_control_case(specs: SpecSet) -> Case:
+    requirement, section = _rule(specs, "PROTO-CONTROL-SECOND-REFUSED")
+    single, single_section = _rule(specs, "PROTO-CONTROL-SINGLE")
+
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        ctx.release_control()
+        first = ctx.open_control()
+        mark = ctx.recorder.mark()
+        second = _raw_control(driver)
+        try:
+            message = _first_message(second, driver.wait_s(FIRST_MESSAGE_WAIT_S))
+            closed = second.closed_by_peer(timeout=driver.wait_s(FIRST_MESSAGE_WAIT_S))
+            driver.judge(
+                second_control_connection_refused,
+                requirement,
+                section,
+                message,
+                closed,
+                driver.transcript_since(mark),
+            )
+        finally:
+            second.close()
+        exchange = driver.exchange("GetStatusRobot()", channel=first)
+        if exchange.message is None or exchange.message.code != 2007:
+            driver.report(
+                Deviation(
+                    single,
+                    single_section,
+                    "the first control connection keeps working",
+                    str(exchange.message) if exchange.message else "no reply",
+                    "the first control connection stopped answering after a second one was attempted",
+                    exchange.transcript,
+                )
+            )
+
+    return make_case(
+        specs,
+        "PROTO-CONTROL-SECOND-REFUSED",
+        "A second control connection gets [3001] and is closed; the first keeps working",
+        run,
+        requirements=["PROTO-CONTROL-SINGLE", "CODE-3001"],
+        markers=["connection"],
+    )
+
+
+def multiple_monitoring_case(specs: SpecSet) -> Case:
+    requirement, section = _rule(specs, "PROTO-MONITOR-MULTIPLE")
+
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        monitors = [ctx.open_monitor() for _ in range(3)]
+        for index, monitor in enumerate(monitors, start=1):
+            try:
+                messages = monitor.wait_until(
+                    lambda ms: any(m.code == 3000 for m in ms) and sum(1 for m in ms if m.code == 2230) >= 2,
+                    timeout=driver.wait_s(3.0),
+                )
+            except DeadlineExceeded:
+                messages = monitor.messages
+                codes = sorted({m.code for m in messages if m.code is not None})
+                driver.report(
+                    Deviation(
+                        requirement,
+                        section,
+                        "each monitoring connection gets the banner and the periodic stream",
+                        f"connection {index} of 3 received codes {codes}",
+                        "one of several simultaneous monitoring connections is not served",
+                    )
+                )
+            else:
+                del messages
+
+    return make_case(
+        specs,
+        "PROTO-MONITOR-MULTIPLE",
+        "Three monitoring connections at once each get the banner and the periodic stream",
+        run,
+        markers=["connection", "monitoring"],
+    )
+
+
+def _reference_pair(
+    specs: SpecSet,
+    case_id: str,
+    title: str,
+    variants: list[tuple[str, str, bytes]],
+    requirements: list[str] | None = None,
+) -> Case:
+    """Canonical command vs its variants (text, label, terminator): the replies must be equivalent."""
+    rule, section = _rule(specs, case_id.split("/", 1)[0])
+
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        driver.known_state(activated=None)
+        for canonical, variant, terminator in variants:
+            reference = driver.exchange(canonical)
+            observed = driver.exchange(variant, terminator=terminator)
+            label = f"{variant!r} terminated by {terminator!r}"
+            driver.judge(
+                equivalent_reply,
+                rule,
+                section,
+                label,
+                reference.message,
+                observed.message,
+                observed.transcript,
+            )
+
+    return make_case(specs, case_id, title, run, requirements=requirements or [], markers=["connection"])
+
+
+def unknown_command_case(specs: SpecSet) -> Case:
+    requirement, section = _rule(specs, "PROTO-UNKNOWN-COMMAND")
+    on_receipt, receipt_section = _rule(specs, "PROTO-ERROR-MODE-REJECTED-ON-RECEIPT-NO-ERROR")
+
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        driver.known_state(activated=None)
+        exchange = driver.exchange(UNKNOWN_COMMAND)
+        driver.judge(
+            unknown_command_rejected,
+            UNKNOWN_COMMAND,
+            exchange.message,
+            requirement,
+            section,
+            exchange.transcript,
+        )
+        driver.judge(
+            status_after_command,
+            driver.status_message(),
+            {"es": 0},
+            on_receipt,
+            receipt_section,
+            UNKNOWN_COMMAND,
+        )
+
+    return make_case(
+        specs,
+        "PROTO-UNKNOWN-COMMAND",
+        "An unknown command is answered [1001] and does not put the robot in error",
+        run,
+        requirements=["CODE-1001", "PROTO-ERROR-MODE-REJECTED-ON-RECEIPT-NO-ERROR"],
+        markers=["connection", "code"],
+    )
+
+
+def syntax_error_case(specs: SpecSet) -> Case:
+    requirement, section = _rule(specs, "PROTO-SYNTAX-ERROR")
+
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        driver.known_state(activated=None)
+        exchange = driver.exchange(SYNTAX_ERROR)
+        driver.judge(
+            syntax_error_rejected, SYNTAX_ERROR, exchange.message, requirement, section, exchange.transcript
+        )
+
+    return make_case(
+        specs,
+        "PROTO-SYNTAX-ERROR",
+        "A command with a missing parenthesis is answered [1002]",
+        run,
+        requirements=["CODE-1002"],
+        markers=["connection", "code"],
+    )
+
+
+def overlong_case(specs: SpecSet) -> Case:
+    limit = int(str(specs.protocol.framing.get("max_command_length", 4096)))
+
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        driver.known_state(activated=None)
+        # The limit is the emulator's own choice (protocol.yaml framing); against other endpoints the
+        # result is informational (PROTO-MAX-LENGTH is open, ERRATA-X-1).
+        rule = "CODE-3003" if ctx.target.emulated else "PROTO-MAX-LENGTH"
+        requirement, section = _rule(specs, rule)
+        text = "X" * (limit + 64)
+        exchange = driver.exchange(text)
+        driver.judge(
+            overlong_command_rejected, len(text), exchange.message, requirement, section, exchange.transcript
+        )
+        after = driver.exchange("GetStatusRobot()")
+        if after.message is None or after.message.code != 2007:
+            driver.report(
+                Deviation(
+                    requirement,
+                    section,
+                    "the next command is handled normally",
+                    str(after.message) if after.message else "no reply",
+                    "after an over-long command the robot did not answer the next one",
+                    after.transcript,
+                )
+            )
+
+    return make_case(
+        specs,
+        "PROTO-MAX-LENGTH",
+        f"A command of more than {limit} characters is answered [3003]",
+        run,
+        requirements=["CODE-3003"],
+        markers=["connection", "code"],
+    )
+
+
+def empty_frame_case(specs: SpecSet) -> Case:
+    requirement, section = _rule(specs, "PROTO-EMPTY-FRAME")
+
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        driver.known_state(activated=None)
+        mark = driver.control.send_raw(b"\x00")
+        window = driver.control.barrier(timeout=driver.wait_s(), since=mark)
+        codes = [m.code for m in window]
+        if codes not in ([], [1001]):
+            driver.report(
+                Note(
+                    requirement,
+                    section,
+                    f"codes {codes}",
+                    "a lone NUL got something else than nothing or [1001]",
+                )
+            )
+
+    return make_case(
+        specs,
+        "PROTO-EMPTY-FRAME",
+        "A lone NUL gets no reply or [1001]",
+        run,
+        markers=["connection"],
+    )
+
+
+def command_case_case(specs: SpecSet) -> Case:
+    requirement, section = _rule(specs, "PROTO-COMMAND-CASE")
+
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        driver.known_state(activated=None)
+        exchange = driver.exchange("getstatusrobot()")
+        driver.report(
+            Note(
+                requirement,
+                section,
+                str(exchange.message) if exchange.message else "no reply",
+                "reply to the name in lower case (case sensitivity is not stated)",
+            )
+        )
+
+    return make_case(
+        specs, "PROTO-COMMAND-CASE", "A name in another case (recorded only)", run, markers=["connection"]
+    )
+
+
+def argument_blanks_case(specs: SpecSet) -> Case:
+    """§3.1.3 / MC introduction: arguments "separated by commas and spaces (optional)"."""
+    requirement, section = _rule(specs, "PROTO-COMMAND-SYNTAX")
+
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        driver.known_state(activated=None)
+        before = driver.exchange("GetRealTimeMonitoring()").message
+        previous = before.body if before is not None and before.code == 2117 else ""
+        try:
+            reference = driver.exchange("SetRealTimeMonitoring(2200,2201)")
+            observed = driver.exchange("SetRealTimeMonitoring(2200, 2201)")
+            driver.judge(
+                equivalent_reply,
+                requirement,
+                section,
+                "arguments with a blank after the comma",
+                reference.message,
+                observed.message,
+                observed.transcript,
+            )
+            if observed.message is not None and reference.message is not None:
+                if observed.message.body.replace(" ", "") != reference.message.body.replace(" ", ""):
+                    driver.report(
+                        Deviation(
+                            requirement,
+                            section,
+                            str(reference.message),
+                            str(observed.message),
+                            "a blank after a comma changed what the command did",
+                            observed.transcript,
+                        )
+                    )
+        finally:
+            driver.exchange(f"SetRealTimeMonitoring({previous.replace(' ', '')})")
+
+    return make_case(
+        specs,
+        "PROTO-COMMAND-SYNTAX",
+        "A blank after a comma between arguments is accepted",
+        run,
+        markers=["connection"],
+    )
+
+
+CONNECTION_CASES: tuple[Callable[[SpecSet], Case], ...] = (
+    banner_control_case,
+    banner_monitoring_case,
+    second_control_case,
+    multiple_monitoring_case,
+    unknown_command_case,
+    syntax_error_case,
+    overlong_case,
+    empty_frame_case,
+    command_case_case,
+    argument_blanks_case,
+)
+
+
+def connection_cases(specs: SpecSet) -> list[Case]:
+    cases = [factory(specs) for factory in CONNECTION_CASES]
+    cases.append(
+        _reference_pair(
+            specs,
+            "PROTO-TERMINATOR-NUL",
+            "A NUL-terminated command is handled (the canonical form)",
+            [("GetStatusRobot()", "GetStatusRobot()", b"\x00")],
+        )
+    )
+    cases.append(
+        _reference_pair(
+            specs,
+            "PROTO-TERMINATOR-EOL/lf",
+            "A command terminated by LF gets the same reply as with NUL",
+            [
+                ("GetStatusRobot()", "GetStatusRobot()", b"\n"),
+                ("GetJointLimits(1)", "GetJointLimits(1)", b"\n"),
+            ],
+        )
+    )
+    cases.append(
+        _reference_pair(
+            specs,
+            "PROTO-TERMINATOR-EOL/crlf",
+            "A command terminated by CR LF gets the same reply as with NUL",
+            [
+                ("GetStatusRobot()", "GetStatusRobot()", b"\r\n"),
+                ("GetJointLimits(1)", "GetJointLimits(1)", b"\r\n"),
+            ],
+        )
+    )
+    cases.append(
+        _reference_pair(
+            specs,
+            "PROTO-SILENT-PREFIX",
+            "A command with the silent prefix '-' gets the same reply",
+            [
+                ("GetStatusRobot()", "-GetStatusRobot()", b"\x00"),
+                ("GetJointLimits(1)", "-GetJointLimits(1)", b"\x00"),
+            ],
+        )
+    )
+    cases.append(
+        _reference_pair(
+            specs,
+            "PROTO-COMMAND-NO-PARENS",
+            "A command without arguments sent without parentheses gets the same reply",
+            [
+                ("GetStatusRobot()", "GetStatusRobot", b"\x00"),
+                ("GetRobotSerial()", "GetRobotSerial", b"\x00"),
+            ],
+        )
+    )
+    return cases

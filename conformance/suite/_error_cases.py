@@ -1,0 +1,305 @@
+"""Error-mode cases (§3.3.1): entering it, what it refuses, the queue it clears, ResetError and
+ResumeMotion, none while deactivated. Faults come from the stimulus port (``fault 3005``); a joint-limit
+fault comes from user joint limits narrower than a small move (CC › SetJointLimits, restored after)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
+from conformance.checks import (
+    Deviation,
+    error_mode_entered,
+    refused_in_error_mode,
+    status_after_command,
+    values_of,
+)
+from conformance.suite._arguments import number_text
+from conformance.suite._cases import make_case
+from conformance.suite._driver import Driver
+from conformance.suite._errors import MOTION_ERROR, enter_error_mode, leave_error_mode, stimulate
+from conformance.suite._motion_plan import MOTION_WAIT_S, MotionPlanner, next_checkpoint
+from conformance.transport import DeadlineExceeded
+
+if TYPE_CHECKING:
+    from conformance.engine import Case, CaseContext
+    from conformance.spec import SpecSet
+
+
+def _rule(specs: SpecSet, rule_id: str) -> tuple[str, str]:
+    requirement = specs.requirements.get(rule_id)
+    return rule_id, requirement.section if requirement is not None else ""
+
+
+def _error_case(
+    specs: SpecSet,
+    case_id: str,
+    title: str,
+    body: Callable[[Driver], None],
+    needs: list[str],
+    requirements: list[str] | None = None,
+    activated: bool = True,
+) -> Case:
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        driver.known_state(activated=activated)
+        try:
+            body(driver)
+        finally:
+            driver.known_state(activated=True)
+
+    return make_case(
+        specs,
+        case_id,
+        title,
+        run,
+        requirements=requirements or [],
+        markers=["error-mode"],
+        needs=needs,
+        budget_s=40.0,
+    )
+
+
+def fault_enters(driver: Driver) -> None:
+    code = driver.specs.codes[MOTION_ERROR]
+    mark = driver.control.mark()
+    stimulate(driver, f"fault {MOTION_ERROR}")
+    try:
+        driver.wait_for({MOTION_ERROR}, since=mark, timeout=5.0)
+        seen = True
+    except DeadlineExceeded:
+        seen = False
+    driver.judge(error_mode_entered, code, driver.status_message(), seen)
+    requirement, section = _rule(driver.specs, "PROTO-ERROR-MODE-ENTER")
+    status = driver.status_message()
+    driver.judge(status_after_command, status, {"es": 1, "pm": 1}, requirement, section, f"[{MOTION_ERROR}]")
+
+
+def joint_limit_enters(driver: Driver) -> None:
+    """A MoveJoints beyond user joint limits gets [1007] and error mode (PROTO-ERROR-MODE-ENTER)."""
+    specs = driver.specs
+    planner = MotionPlanner(driver)
+    current = planner.joints()
+    step = planner._step(0, current[0], 10.0)
+    if step == 0.0:
+        driver.ctx.skip("joint 1 has no room for a 10 degree move inside the envelope")
+    driver.known_state(activated=False)
+    config = driver.exchange("GetJointLimitsCfg()").message
+    previous_cfg = values_of(config)[0] if config is not None and config.code == 2094 and config.body else "0"
+    limits = driver.exchange("GetJointLimits(1)").message
+    previous = values_of(limits) if limits is not None and limits.code == 2090 else None
+    low, high = sorted((current[0] - abs(step) / 2, current[0] + abs(step) / 2))
+    try:
+        driver.exchange(f"SetJointLimits(1,{number_text(low)},{number_text(high)})")
+        driver.exchange("SetJointLimitsCfg(1)")
+        driver.activate()
+        target = list(current)
+        target[0] = current[0] + step
+        exchange = driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in target) + ")")
+        code = exchange.code
+        spec = specs.codes.get(code) if code is not None else None
+        if code != 1007 or spec is None:
+            command = specs.commands["MoveJoints"]
+            driver.report(
+                Deviation(
+                    command.id,
+                    command.section,
+                    "[1007] for a target outside the user joint limits",
+                    str(exchange.message) if exchange.message else "no reply",
+                    "a MoveJoints beyond the user joint limits was not refused with [1007]",
+                    exchange.transcript,
+                )
+            )
+            spec = specs.codes[1007]
+        driver.judge(error_mode_entered, spec, driver.status_message(), code == 1007)
+    finally:
+        driver.known_state(activated=False)
+        driver.exchange(f"SetJointLimitsCfg({previous_cfg})")
+        if previous_cfg == "0" or previous is None or len(previous) < 3:
+            driver.exchange(
+                "SetJointLimits(1,0,0)"
+            )  # CC › SetJointLimits: (n,0,0) restores the factory limits
+        else:
+            driver.exchange(f"SetJointLimits(1,{previous[1]},{previous[2]})")
+
+
+def motion_refused(driver: Driver) -> None:
+    command = driver.specs.commands["MoveJoints"]
+    joints = MotionPlanner(driver).joints()
+    enter_error_mode(driver)
+    try:
+        exchange = driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in joints) + ")")
+        driver.judge(refused_in_error_mode, command, exchange.message, exchange.transcript)
+    finally:
+        leave_error_mode(driver)
+
+
+def data_requests(driver: Driver) -> None:
+    enter_error_mode(driver)
+    try:
+        for name in ("GetJointVel", "GetRtTargetJointPos", "GetTimeScaling"):
+            command = driver.specs.commands.get(name)
+            if command is None:
+                continue
+            exchange = driver.exchange(f"{name}()")
+            driver.judge(refused_in_error_mode, command, exchange.message, exchange.transcript)
+    finally:
+        leave_error_mode(driver)
+
+
+def queue_cleared(driver: Driver) -> None:
+    requirement, section = _rule(driver.specs, "PROTO-ERROR-MODE-CLEARS-QUEUE")
+    planner = MotionPlanner(driver)
+    start = planner.joints()
+    driver.await_reply("PauseMotion()", {2042}, 5.0)
+    number = next_checkpoint()
+    mark = driver.control.mark()
+    driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joint_target()) + ")")
+    driver.exchange(f"SetCheckpoint({number})")
+    enter_error_mode(driver)
+    try:
+        driver.control.wait_for(
+            lambda r: r.code == 3040 and (r.body or "").strip() == str(number),
+            timeout=driver.wait_s(3.0),
+            since=mark,
+        )
+    except DeadlineExceeded:
+        driver.report(
+            Deviation(
+                requirement,
+                section,
+                f"[3040][{number}] when error mode clears the queue",
+                "no [3040]",
+                "the pending checkpoint was not discarded on entering error mode",
+            )
+        )
+    leave_error_mode(driver)
+    after = planner.checkpoint(timeout=MOTION_WAIT_S)
+    window = driver.control.since(mark)
+    if any(m.code == 3030 and (m.body or "").strip() == str(number) for m in window):
+        driver.report(
+            Deviation(
+                requirement,
+                section,
+                "the motion queued before the error never runs",
+                f"[3030][{number}] after ResumeMotion (then [3030][{after}])",
+                "error mode did not clear the motion queue",
+            )
+        )
+    if planner.joints() != start:
+        planner.moved = True
+        planner.return_home()
+
+
+def reset_and_resume(driver: Driver) -> None:
+    reset, reset_section = _rule(driver.specs, "PROTO-ERROR-MODE-RESET")
+    resume, resume_section = _rule(driver.specs, "PROTO-ERROR-MODE-RESUME-NEEDED")
+    enter_error_mode(driver)
+    reply = driver.await_reply("ResetError()", {2005, 2006}, 5.0)
+    if reply.code != 2005:
+        driver.report(
+            Deviation(
+                reset,
+                reset_section,
+                "[2005][The error was reset.]",
+                str(reply.message),
+                "ResetError in error",
+            )
+        )
+    driver.judge(
+        status_after_command,
+        driver.status_message(),
+        {"es": 0, "pm": 1},
+        resume,
+        resume_section,
+        "ResetError",
+    )
+    again = driver.await_reply("ResetError()", {2005, 2006}, 5.0)
+    if again.code != 2006:
+        driver.report(
+            Deviation(
+                reset,
+                reset_section,
+                "[2006][There was no error to reset.]",
+                str(again.message),
+                "ResetError again",
+            )
+        )
+    driver.resume()
+    driver.judge(
+        status_after_command, driver.status_message(), {"pm": 0}, resume, resume_section, "ResumeMotion"
+    )
+
+
+def none_while_deactivated(driver: Driver) -> None:
+    requirement, section = _rule(driver.specs, "PROTO-ERROR-MODE-NOT-WHEN-DEACTIVATED")
+    stimulate(driver, f"fault {MOTION_ERROR}")
+    driver.judge(
+        status_after_command,
+        driver.status_message(),
+        {"es": 0},
+        requirement,
+        section,
+        "a fault while deactivated",
+    )
+
+
+def error_cases(specs: SpecSet) -> list[Case]:
+    fault = ["stimulus:fault"]
+    return [
+        _error_case(
+            specs,
+            "PROTO-ERROR-MODE-ENTER/fault",
+            "A motion error [3005] puts the robot in error mode (es = 1, pm = 1)",
+            fault_enters,
+            fault,
+            ["CODE-3005"],
+        ),
+        _error_case(
+            specs,
+            "PROTO-ERROR-MODE-ENTER/joint-limit",
+            "MoveJoints beyond the user joint limits gets [1007] and error mode",
+            joint_limit_enters,
+            ["motion", "deactivation"],
+            ["CODE-1007", "CMD-SetJointLimits", "CMD-SetJointLimitsCfg"],
+        ),
+        _error_case(
+            specs,
+            "PROTO-ERROR-MODE-REFUSE-1011",
+            "In error mode a motion command is refused with [1011]",
+            motion_refused,
+            [*fault, "motion"],
+            ["CODE-1011"],
+        ),
+        _error_case(
+            specs,
+            "PROTO-ERROR-MODE-DATA-REQUESTS",
+            "In error mode data requests are answered or refused (recorded)",
+            data_requests,
+            fault,
+        ),
+        _error_case(
+            specs,
+            "PROTO-ERROR-MODE-CLEARS-QUEUE",
+            "Entering error mode discards the queue and its checkpoints ([3040])",
+            queue_cleared,
+            [*fault, "motion"],
+            ["CODE-3040"],
+        ),
+        _error_case(
+            specs,
+            "PROTO-ERROR-MODE-RESET",
+            "ResetError gives [2005] in error, [2006] otherwise; motion waits for ResumeMotion",
+            reset_and_resume,
+            fault,
+            ["PROTO-ERROR-MODE-RESUME-NEEDED", "CMD-ResetError", "CODE-2005", "CODE-2006"],
+        ),
+        _error_case(
+            specs,
+            "PROTO-ERROR-MODE-NOT-WHEN-DEACTIVATED",
+            "A fault while deactivated does not put the robot in error mode",
+            none_while_deactivated,
+            [*fault, "deactivation"],
+            activated=False,
+        ),
+    ]

@@ -1,0 +1,153 @@
+"""The last case of a run: every message received during the run, re-judged from the transcript.
+
+Grammar, ASCII, NUL framing, blanks on the monitoring port, payload shape per codes.yaml and documented
+ports, for every reply code observed on every connection (§3.2, §3.2.3). The same checks a recorded
+transcript or a capture gets offline: the verdicts come from the bytes, not from the live channels.
+Repeated findings of one kind (same check, requirement and code) are reported once, with a count.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import TYPE_CHECKING
+
+from conformance.checks import (
+    Deviation,
+    Finding,
+    Note,
+    message_framing,
+    message_grammar,
+    no_blanks_on_monitoring_port,
+    observe_stream,
+    payload_conforms,
+    sent_on_documented_port,
+)
+from conformance.protocol import parse_command
+from conformance.suite._cases import make_case
+from conformance.suite._driver import Driver, documented_reply_codes
+from conformance.transcript import TranscriptEntry
+
+if TYPE_CHECKING:
+    from conformance.engine import Case, CaseContext
+    from conformance.spec import SpecSet
+
+
+def _connections(entries: Iterable[TranscriptEntry]) -> dict[tuple[str, int], list[TranscriptEntry]]:
+    grouped: dict[tuple[str, int], list[TranscriptEntry]] = {}
+    for entry in entries:
+        if entry.channel in ("control", "monitor"):
+            grouped.setdefault((entry.channel, entry.connection), []).append(entry)
+    return grouped
+
+
+def _control_port_monitoring_windows(entries: list[TranscriptEntry]) -> list[tuple[float, bool]]:
+    """(time, on) whenever the suite sent SetCtrlPortMonitoring on this connection (RC p. 204)."""
+    switches: list[tuple[float, bool]] = []
+    for entry in entries:
+        if entry.direction != "tx":
+            continue
+        for piece in entry.data.replace(b"\r", b"\x00").replace(b"\n", b"\x00").split(b"\x00"):
+            parsed = parse_command(piece.decode("ascii", errors="replace")).command
+            if parsed is not None and parsed.name == "SetCtrlPortMonitoring" and parsed.args:
+                switches.append((entry.time, parsed.args[0].strip() == "1"))
+    return switches
+
+
+def _monitoring_on(switches: list[tuple[float, bool]], at: float) -> bool:
+    state = False
+    for time, on in switches:
+        if time <= at:
+            state = on
+    # A copy may still arrive shortly after it was switched off (already in flight): be lenient.
+    return state or any(not on and 0 <= at - time < 0.5 for time, on in switches)
+
+
+class _Summary:
+    """Findings of one kind reported once, with how many messages had them."""
+
+    def __init__(self) -> None:
+        self.first: dict[tuple[str, str, int | None], Finding] = {}
+        self.count: dict[tuple[str, str, int | None], int] = {}
+
+    def add(self, check: str, code: int | None, findings: Iterable[Finding]) -> None:
+        for finding in findings:
+            key = (check, finding.requirement, code)
+            self.first.setdefault(key, finding)
+            self.count[key] = self.count.get(key, 0) + 1
+
+    def findings(self) -> list[Finding]:
+        result: list[Finding] = []
+        for key, finding in self.first.items():
+            count = self.count[key]
+            suffix = f" ({count} messages)" if count > 1 else ""
+            if isinstance(finding, Deviation):
+                result.append(
+                    Deviation(
+                        finding.requirement,
+                        finding.section,
+                        finding.expected,
+                        finding.observed,
+                        finding.message + suffix,
+                        finding.transcript,
+                    )
+                )
+            else:
+                result.append(
+                    Note(finding.requirement, finding.section, finding.observed, finding.message + suffix)
+                )
+        return result
+
+
+def judge_transcript(driver: Driver, entries: Iterable[TranscriptEntry]) -> set[int]:
+    """Judge every received message of ``entries``; returns the codes observed."""
+    specs = driver.specs
+    summary = _Summary()
+    observed_codes: set[int] = set()
+    replies = documented_reply_codes(specs)
+    for (channel, _connection), items in _connections(entries).items():
+        received = [(e.time, e.data) for e in items if e.direction == "rx"]
+        stream = b"".join(data for _time, data in received)
+        summary.add("message_framing", None, message_framing(stream, channel))
+        switches = _control_port_monitoring_windows(items) if channel == "control" else []
+        for observed in observe_stream(received, channel):
+            code = observed.message.code if observed.message is not None else None
+            summary.add("message_grammar", code, message_grammar(observed))
+            if observed.message is None or code is None:
+                continue
+            observed_codes.add(code)
+            summary.add(
+                "no_blanks_on_monitoring_port", code, no_blanks_on_monitoring_port(observed, specs.codes)
+            )
+            copy = _monitoring_on(switches, observed.time)
+            summary.add(
+                "sent_on_documented_port",
+                code,
+                sent_on_documented_port(observed, specs.codes, copy, (), replies),
+            )
+            spec = specs.codes.get(code)
+            if spec is not None:
+                summary.add("payload_conforms", code, payload_conforms(observed.message, spec))
+    by_check: dict[str, list[Finding]] = {}
+    for (check, _requirement, _code), finding in zip(summary.first, summary.findings(), strict=True):
+        by_check.setdefault(check, []).append(finding)
+    for check, findings in by_check.items():
+        if driver.check_selected(check):
+            driver.report(*findings)
+    return observed_codes
+
+
+def all_messages_case(specs: SpecSet) -> Case:
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        codes = judge_transcript(driver, ctx.recorder.since(0))
+        driver.exercise(*(specs.codes[code].id for code in codes if code in specs.codes))
+
+    return make_case(
+        specs,
+        "PROTO-MESSAGE-FORMAT",
+        "Every message received during the run: grammar, framing, blanks, payload and port",
+        run,
+        requirements=["PROTO-ASCII", "PROTO-MESSAGE-NUL", "PROTO-NUMBER-FORMAT", "PROTO-MONITOR-NO-BLANKS"],
+        markers=["code"],
+        budget_s=60.0,
+    )

@@ -1,0 +1,405 @@
+"""Motion cases: reached joint set and pose, checkpoints [3030]/[3040], EOB/EOM, pause/resume/clear,
+queued vs instantaneous execution (MC, RC pages; §3.1.4; §3.2.2). Every case here needs ``motion``.
+
+Small moves only (a few degrees or millimetres from where the robot is, inside the joint envelope) at the
+run's velocity; each case returns to where it started. Completion and absence are proven with
+checkpoints and barriers, never with sleeps.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
+from conformance.checks import (
+    Deviation,
+    Note,
+    checkpoint_reported,
+    eob_eom_conformance,
+    floats_of,
+    messages_of,
+    position_reached,
+    status_after_command,
+    values_of,
+)
+from conformance.suite._arguments import number_text
+from conformance.suite._cases import make_case
+from conformance.suite._driver import ASYNCHRONOUS_CODES, Driver
+from conformance.suite._motion_plan import MOTION_WAIT_S, MotionPlanner, next_checkpoint
+from conformance.transport import DeadlineExceeded
+
+if TYPE_CHECKING:
+    from conformance.engine import Case, CaseContext
+    from conformance.spec import SpecSet
+
+#: Target positions are planner values: exact to the printed decimals (6) within this tolerance.
+TARGET_TOLERANCE = 0.001
+#: Measured positions (encoders) settle within this tolerance once the robot stands still.
+MEASURED_TOLERANCE = 0.1
+
+
+def _rule(specs: SpecSet, rule_id: str) -> tuple[str, str]:
+    requirement = specs.requirements.get(rule_id)
+    return rule_id, requirement.section if requirement is not None else ""
+
+
+def _motion_case(
+    specs: SpecSet,
+    case_id: str,
+    title: str,
+    body: Callable[[Driver, MotionPlanner], None],
+    requirements: list[str] | None = None,
+) -> Case:
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        driver.known_state(activated=True)
+        velocity = driver.exchange("GetJointVel()").message
+        previous = values_of(velocity)[0] if velocity is not None and velocity.code == 2152 else None
+        driver.exchange(f"SetJointVel({number_text(ctx.options.velocity_percent)})")
+        planner = MotionPlanner(driver)
+        try:
+            body(driver, planner)
+        finally:
+            driver.known_state(activated=True)
+            planner.return_home()
+            if previous is not None:
+                driver.exchange(f"SetJointVel({previous})")
+
+    return make_case(
+        specs,
+        case_id,
+        title,
+        run,
+        requirements=requirements or [],
+        markers=["motion"],
+        needs=["motion"],
+        budget_s=60.0,
+    )
+
+
+def joints_reached(driver: Driver, planner: MotionPlanner) -> None:
+    command = driver.specs.commands["MoveJoints"]
+    target = planner.joint_target()
+    planner.move_joints(target)
+    for request, code, tolerance in (
+        ("GetRtTargetJointPos()", 2200, TARGET_TOLERANCE),
+        ("GetRtJointPos()", 2210, MEASURED_TOLERANCE),
+    ):
+        reply = driver.exchange(request).message
+        driver.judge(
+            position_reached,
+            reply if reply is not None and reply.code == code else None,
+            target,
+            tolerance,
+            command.id,
+            command.section,
+        )
+
+
+def pose_reached(driver: Driver, planner: MotionPlanner) -> None:
+    command = driver.specs.commands["MovePose"]
+    planner.working_posture()
+    args = planner.moving_args(command)
+    target = [float(value) for value in args]
+    driver.exchange(f"MovePose({','.join(args)})")
+    planner.checkpoint()
+    reply = driver.exchange("GetRtTargetCartPos()").message
+    driver.judge(
+        position_reached,
+        reply if reply is not None and reply.code == 2201 else None,
+        target,
+        0.01,
+        command.id,
+        command.section,
+    )
+
+
+def checkpoints_in_order(driver: Driver, planner: MotionPlanner) -> None:
+    monitor = driver.ctx.open_monitor()
+    monitor_mark = monitor.mark()
+    mark = driver.control.mark()
+    numbers: list[int] = []
+    home = planner.joints()
+    for target in (planner.joint_target(), home, planner.joint_target()):
+        driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in target) + ")")
+        number = next_checkpoint()
+        numbers.append(number)
+        driver.exchange(f"SetCheckpoint({number})")
+    planner.moved = True
+    last = str(numbers[-1])
+    try:
+        driver.wait_for(
+            lambda r: r.code == 3030 and (r.body or "").strip() == last, since=mark, timeout=MOTION_WAIT_S
+        )
+    except DeadlineExceeded:
+        pass  # judged below: the checkpoint was never reported
+    window = driver.control.barrier(timeout=driver.wait_s(), since=mark)
+    driver.judge(checkpoint_reported, numbers, messages_of(window), False)
+    # MC › SetCheckpoint says [3030] goes to both ports; Table 3 does not list it (ERRATA-I-23).
+    requirement, section = _rule(driver.specs, "MON-CHECKPOINT-3030")
+    on_monitor = [m for m in monitor.since(monitor_mark) if m.code == 3030]
+    driver.report(
+        Note(requirement, section, f"{len(on_monitor)} [3030] on the monitoring port", "recorded (I-23)")
+    )
+
+
+def cleared_checkpoints(driver: Driver, planner: MotionPlanner) -> None:
+    driver.await_reply("PauseMotion()", {2042}, 5.0)
+    mark = driver.control.mark()
+    target = planner.joint_target()
+    numbers = [next_checkpoint(), next_checkpoint()]
+    driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in target) + ")")
+    for number in numbers:
+        driver.exchange(f"SetCheckpoint({number})")
+    planner.moved = True
+    driver.clear_motion()
+    wanted = {str(n) for n in numbers}
+    try:
+        driver.control.wait_until(
+            lambda ms: wanted <= {(m.body or "").strip() for m in ms if m.code in (3030, 3040)},
+            timeout=driver.wait_s(3.0),
+            since=mark,
+        )
+    except DeadlineExceeded:
+        pass  # judged below
+    window = driver.control.barrier(timeout=driver.wait_s(), since=mark)
+    driver.judge(checkpoint_reported, numbers, messages_of(window), True)
+    status = driver.status_message()
+    command = driver.specs.commands["ClearMotion"]
+    driver.judge(status_after_command, status, {"pm": 1}, command.id, command.section, "ClearMotion")
+    driver.resume()
+
+
+def pause_keeps_queue(driver: Driver, planner: MotionPlanner) -> None:
+    pause = driver.specs.commands["PauseMotion"]
+    resume = driver.specs.commands["ResumeMotion"]
+    driver.await_reply("PauseMotion()", {2042}, 5.0)
+    driver.judge(
+        status_after_command, driver.status_message(), {"pm": 1}, pause.id, pause.section, "PauseMotion"
+    )
+    mark = driver.control.mark()
+    number = next_checkpoint()
+    driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joint_target()) + ")")
+    driver.exchange(f"SetCheckpoint({number})")
+    planner.moved = True
+    held = driver.control.barrier(timeout=driver.wait_s(), since=mark)
+    if any(m.code == 3030 and (m.body or "").strip() == str(number) for m in held):
+        driver.report(
+            Deviation(
+                pause.id,
+                pause.section,
+                "queued motion waits while paused",
+                f"[3030][{number}] before ResumeMotion",
+                "motion queued while paused was executed without ResumeMotion",
+            )
+        )
+    resume_mark = driver.control.mark()
+    driver.resume()
+    try:
+        driver.wait_for(
+            lambda r: r.code == 3030 and (r.body or "").strip() == str(number),
+            since=resume_mark,
+            timeout=MOTION_WAIT_S,
+        )
+    except DeadlineExceeded:
+        driver.report(
+            Deviation(
+                resume.id,
+                resume.section,
+                f"[3030][{number}] once the motion resumed",
+                "no checkpoint",
+                "the queue kept during the pause did not run after ResumeMotion",
+            )
+        )
+    driver.judge(
+        status_after_command, driver.status_message(), {"pm": 0}, resume.id, resume.section, "ResumeMotion"
+    )
+
+
+def eob_eom(driver: Driver, planner: MotionPlanner) -> None:
+    home = planner.joints()
+    try:
+        for eob, eom, target in ((1, 1, planner.joint_target()), (0, 0, home)):
+            driver.exchange(f"SetEob({eob})")
+            driver.exchange(f"SetEom({eom})")
+            mark = driver.control.mark()
+            driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in target) + ")")
+            planner.moved = True
+            planner.checkpoint()
+            if eob:
+                try:
+                    driver.wait_for({3012}, since=mark, timeout=5.0)
+                except DeadlineExceeded:
+                    pass  # judged below
+            window = driver.control.barrier(timeout=driver.wait_s(), since=mark)
+            driver.judge(eob_eom_conformance, messages_of(window), bool(eob), bool(eom))
+    finally:
+        driver.exchange("SetEob(1)")  # boot defaults (RC › SetEob p. 205, SetEom p. 206)
+        driver.exchange("SetEom(0)")
+
+
+def queued_setting_waits(driver: Driver, planner: MotionPlanner) -> None:
+    """A queued SetTrf waits behind paused motion: the TCP pose it shifts is unchanged until then.
+
+    GetRtTrf and GetTrf report the most recently received TRF (DR chapter introduction), so the proof is
+    the TCP pose (GetRtTargetCartPos, computed with the TRF in effect): a TRF 5 mm along z moves it 5 mm.
+    """
+    requirement, section = _rule(driver.specs, "PROTO-QUEUED")
+    trf = _frame(driver, "GetTrf()", 2014)
+    if trf is None:
+        driver.ctx.skip("GetTrf gave no TRF to restore")
+    start = planner.pose()
+    changed = [trf[0], trf[1], trf[2] + 5.0, trf[3]]
+    number = next_checkpoint()
+    driver.await_reply("PauseMotion()", {2042}, 5.0)
+    try:
+        driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joints()) + ")")
+        driver.exchange("SetTrf(" + ",".join(number_text(v) for v in changed) + ")")
+        mark = driver.control.mark()
+        driver.exchange(f"SetCheckpoint({number})")
+        while_paused = planner.pose()
+        if not _close(while_paused, start):
+            driver.report(
+                Deviation(
+                    requirement,
+                    section,
+                    f"TCP pose still {start} while the queued SetTrf waits behind the paused motion",
+                    f"{while_paused}",
+                    "a queued setting took effect before the motion queued ahead of it",
+                )
+            )
+        driver.resume()
+        driver.wait_for(
+            lambda r: r.code == 3030 and (r.body or "").strip() == str(number),
+            since=mark,
+            timeout=MOTION_WAIT_S,
+        )
+        after = planner.pose()
+        shift = abs(after[2] - start[2])
+        if abs(shift - 5.0) > 0.01 or abs(after[0] - start[0]) > 0.01 or abs(after[1] - start[1]) > 0.01:
+            driver.report(
+                Deviation(
+                    requirement,
+                    section,
+                    f"TCP pose {start} shifted 5 mm along z once the queue reached SetTrf",
+                    f"{after}",
+                    "the queued SetTrf did not take effect when the queue reached it",
+                )
+            )
+    finally:
+        driver.known_state(activated=True)
+        driver.exchange("SetTrf(" + ",".join(number_text(v) for v in trf) + ")")
+        planner.checkpoint()
+
+
+def instantaneous_setting_immediate(driver: Driver, planner: MotionPlanner) -> None:
+    requirement, section = _rule(driver.specs, "PROTO-INSTANTANEOUS")
+    reply = driver.exchange("GetTimeScaling()").message
+    previous = values_of(reply)[0] if reply is not None and reply.code == 2015 and reply.body else "100"
+    wanted = "50" if float(previous) != 50 else "60"
+    number = next_checkpoint()
+    driver.await_reply("PauseMotion()", {2042}, 5.0)
+    try:
+        driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joints()) + ")")
+        driver.exchange(f"SetCheckpoint({number})")
+        driver.exchange(f"SetTimeScaling({wanted})")
+        read = driver.exchange("GetTimeScaling()").message
+        value = floats_of(read) if read is not None and read.code == 2015 else None
+        if not value or abs(value[0] - float(wanted)) > 1e-6:
+            driver.report(
+                Deviation(
+                    requirement,
+                    section,
+                    f"time scaling {wanted} at once, although motion is queued and paused",
+                    str(read),
+                    "an instantaneous command waited for the motion queue",
+                )
+            )
+    finally:
+        driver.exchange(f"SetTimeScaling({previous})")
+        driver.known_state(activated=True)
+
+
+def no_success_reply(driver: Driver, planner: MotionPlanner) -> None:
+    requirement, section = _rule(driver.specs, "PROTO-MOTION-NO-SUCCESS-REPLY")
+    exchange = driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joints()) + ")")
+    replies = [m for m in exchange.messages if m.code is not None and m.code not in ASYNCHRONOUS_CODES]
+    if replies:
+        driver.report(
+            Deviation(
+                requirement,
+                section,
+                "no reply to an accepted motion command",
+                str(replies[0].message),
+                "a motion command got a non-error reply",
+                exchange.transcript,
+            )
+        )
+    planner.checkpoint()
+
+
+def _frame(driver: Driver, request: str, code: int) -> list[float] | None:
+    reply = driver.exchange(request).message
+    values = floats_of(reply) if reply is not None and reply.code == code else None
+    return values[:4] if values is not None and len(values) >= 4 else None
+
+
+def _close(a: list[float], b: list[float]) -> bool:
+    return all(abs(x - y) <= 0.001 for x, y in zip(a, b, strict=True))
+
+
+def motion_cases(specs: SpecSet) -> list[Case]:
+    return [
+        _motion_case(
+            specs, "CMD-MoveJoints/reached", "MoveJoints reaches its target joint set", joints_reached
+        ),
+        _motion_case(specs, "CMD-MovePose/reached", "MovePose reaches its target pose", pose_reached),
+        _motion_case(
+            specs,
+            "CODE-3030",
+            "Checkpoints queued after moves are reported [3030][n], in order",
+            checkpoints_in_order,
+            ["CMD-SetCheckpoint", "MON-CHECKPOINT-3030"],
+        ),
+        _motion_case(
+            specs,
+            "CODE-3040",
+            "ClearMotion discards pending checkpoints with [3040][n]",
+            cleared_checkpoints,
+            ["CMD-ClearMotion"],
+        ),
+        _motion_case(
+            specs,
+            "CMD-PauseMotion/queue-kept",
+            "Motion queued while paused waits for ResumeMotion, then runs",
+            pause_keeps_queue,
+            ["CMD-ResumeMotion"],
+        ),
+        _motion_case(
+            specs,
+            "CODE-3012",
+            "End of block [3012] and end of movement [3004] follow SetEob / SetEom",
+            eob_eom,
+            ["CODE-3004", "CMD-SetEob", "CMD-SetEom"],
+        ),
+        _motion_case(
+            specs,
+            "PROTO-QUEUED",
+            "A queued SetTrf takes effect only when the queue reaches it",
+            queued_setting_waits,
+            ["CMD-SetTrf"],
+        ),
+        _motion_case(
+            specs,
+            "PROTO-INSTANTANEOUS",
+            "An instantaneous command takes effect at once while motion is queued",
+            instantaneous_setting_immediate,
+            ["CMD-SetTimeScaling"],
+        ),
+        _motion_case(
+            specs,
+            "PROTO-MOTION-NO-SUCCESS-REPLY",
+            "An accepted motion command gets no success reply",
+            no_success_reply,
+        ),
+    ]

@@ -1,0 +1,171 @@
+"""Small, safe motions: targets near the current position, inside the joint envelope, and back.
+
+Safety first (a real robot may be on the other end): every target is the current joint set or pose
+moved by a few degrees / millimetres, clamped inside the robot profile's joint limits with a margin;
+velocity-mode commands use 1 °/s or 1 mm/s for the velocity timeout only. Completion is an event: a
+``SetCheckpoint(n)`` queued after the motion and its ``[3030][n]`` (MC › SetCheckpoint), never a sleep.
+"""
+
+from __future__ import annotations
+
+import itertools
+from typing import TYPE_CHECKING
+
+from conformance.checks import floats_of
+from conformance.engine import SuiteError
+from conformance.suite._arguments import number_text
+
+if TYPE_CHECKING:
+    from conformance.spec import CommandSpec
+    from conformance.suite._driver import Driver, Exchange
+
+JOINT_NAMES = ("theta1", "theta2", "d3", "theta4")
+#: How far a test move goes (degrees for joints 1, 2, 4; millimetres for joint 3 and Cartesian moves).
+STEP = 2.0
+#: Kept away from each joint limit.
+MARGIN = 5.0
+#: Checkpoint ids the suite uses (MC › SetCheckpoint: 1–8,000).
+_CHECKPOINTS = itertools.count(7001)
+MOTION_WAIT_S = 30.0
+#: Moves planned in Cartesian space: they need a posture away from the stretched-arm singularity.
+CARTESIAN_MOVES = frozenset(
+    {"MovePose", "MoveLin", "MoveJump", "MoveLinRelTrf", "MoveLinRelWrf", "MoveLinVelTrf", "MoveLinVelWrf"}
+)
+#: Elbow angle of the working posture (BT › Workspace and singularities: θ2 = 0 is the singular
+#: stretched arm) and spline-shaft height (room to move up and down).
+WORKING_ELBOW = 20.0
+WORKING_D3 = -20.0
+
+
+def next_checkpoint() -> int:
+    value = next(_CHECKPOINTS)
+    if value > 8000:
+        raise SuiteError("the suite ran out of checkpoint ids")
+    return value
+
+
+class MotionPlanner:
+    """Plans the suite's motions from where the robot is (GetRtTargetJointPos / GetRtTargetCartPos)."""
+
+    def __init__(self, driver: Driver) -> None:
+        self.driver = driver
+        self.home = self.joints()
+        self.moved = False
+
+    # ------------------------------------------------------------------ where the robot is
+    def joints(self) -> list[float]:
+        reply = self.driver.exchange("GetRtTargetJointPos()").message
+        values = floats_of(reply) if reply is not None and reply.code == 2200 else None
+        if values is None or len(values) < 5:
+            raise SuiteError(f"GetRtTargetJointPos gave no joint set ({reply})")
+        return values[1:5]
+
+    def pose(self) -> list[float]:
+        reply = self.driver.exchange("GetRtTargetCartPos()").message
+        values = floats_of(reply) if reply is not None and reply.code == 2201 else None
+        if values is None or len(values) < 5:
+            raise SuiteError(f"GetRtTargetCartPos gave no pose ({reply})")
+        return values[1:5]
+
+    def _limits(self, index: int) -> tuple[float, float]:
+        limits = self.driver.specs.robot.joints.get(JOINT_NAMES[index])
+        low = limits.min if limits is not None and limits.min is not None else -90.0
+        high = limits.max if limits is not None and limits.max is not None else 90.0
+        return low + MARGIN, high - MARGIN
+
+    def _step(self, index: int, value: float, amount: float = STEP) -> float:
+        low, high = self._limits(index)
+        return amount if value + amount <= high else -amount if value - amount >= low else 0.0
+
+    def joint_target(self) -> list[float]:
+        current = self.joints()
+        return [value + self._step(index, value) for index, value in enumerate(current)]
+
+    def working_posture(self) -> None:
+        """Bend the elbow and lower the shaft a little when the arm is stretched (a singular posture)."""
+        current = self.joints()
+        target = list(current)
+        if abs(current[1]) < WORKING_ELBOW / 2:
+            target[1] = WORKING_ELBOW if self._step(1, current[1], WORKING_ELBOW) > 0 else -WORKING_ELBOW
+        if current[2] > WORKING_D3:
+            target[2] = WORKING_D3
+        if target != current:
+            self.move_joints(target)
+
+    def _z_step(self) -> float:
+        return self._step(2, self.joints()[2])
+
+    # ------------------------------------------------------------------ arguments
+    def still_args(self, command: CommandSpec) -> list[str]:
+        """Arguments that do not move the robot at all (zero-length or zero-velocity motion)."""
+        name = command.name
+        if name in ("MoveJoints",):
+            return [number_text(v) for v in self.joints()]
+        if name in ("MovePose", "MoveLin", "MoveJump"):
+            return [number_text(v) for v in self.pose()]
+        if name == "Delay":
+            return ["0.01"]
+        if name == "SetCheckpoint":
+            return [str(next_checkpoint())]
+        if name.startswith("Move"):
+            return ["0"] * len(command.args)
+        from conformance.suite._arguments import valid_args
+
+        return valid_args(self.driver.specs, command)
+
+    def moving_args(self, command: CommandSpec) -> list[str]:
+        """Arguments of a small move (a few degrees or millimetres, 1 unit/s in velocity mode)."""
+        name = command.name
+        if name == "MoveJoints":
+            self.moved = True
+            return [number_text(v) for v in self.joint_target()]
+        if name == "MoveJointsRel":
+            self.moved = True
+            return [number_text(self._step(index, value)) for index, value in enumerate(self.joints())]
+        if name == "MoveJointsVel":
+            self.moved = True
+            return [number_text(1.0 if self._step(0, self.joints()[0]) > 0 else -1.0), "0", "0", "0"]
+        if name in ("MovePose", "MoveLin", "MoveJump"):
+            self.moved = True
+            x, y, z, gamma = self.pose()
+            # Along z only: joint 3 alone moves, away from the singular stretched arm of the zero posture.
+            return [number_text(x), number_text(y), number_text(z + self._z_step()), number_text(gamma)]
+        if name in ("MoveLinRelTrf", "MoveLinRelWrf"):
+            self.moved = True
+            return ["0", "0", number_text(self._z_step()), "0"]
+        if name in ("MoveLinVelTrf", "MoveLinVelWrf"):
+            self.moved = True
+            return ["0", "0", "1" if self._z_step() > 0 else "-1", "0"]
+        return self.still_args(command)
+
+    # ------------------------------------------------------------------ waiting
+    def checkpoint(self, timeout: float = MOTION_WAIT_S) -> int:
+        """Queue a checkpoint and wait until the robot reports it reached ([3030][n])."""
+        number = next_checkpoint()
+        mark = self.driver.send(f"SetCheckpoint({number})")
+        self.driver.wait_for(
+            lambda r: r.code == 3030 and (r.body or "").strip() == str(number), since=mark, timeout=timeout
+        )
+        return number
+
+    def await_completion(self, exchange: Exchange) -> None:
+        """Wait until the motion accepted in ``exchange`` (and everything queued before) has run."""
+        self.checkpoint()
+
+    def move_joints(self, target: list[float]) -> None:
+        self.driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in target) + ")")
+        self.moved = True
+        self.checkpoint()
+
+    def return_home(self) -> None:
+        """Back to where the planner found the robot (only if it moved and is still able to move)."""
+        if not self.moved:
+            return
+        status = self.driver.status()
+        if status.get("as") != 1 or status.get("es") == 1:
+            return
+        if status.get("pm") == 1:
+            self.driver.resume()
+        self.driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in self.home) + ")")
+        self.checkpoint()
+        self.moved = False

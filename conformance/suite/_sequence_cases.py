@@ -1,0 +1,297 @@
+"""One case per sequence of specs/safety.yaml (§3.3), driven through the stimulus port.
+
+Each step's stimulus or command is followed by a wait for the messages the step expects (on the control
+and monitoring ports), with a deadline: the wait ends as soon as they are all there. Then the [2007]
+fields and the refusals the step lists are judged. Setup steps that fail make the case an error (the
+sequence could not start); recovery steps run whatever happened and are never verdicts. Every stimulus
+left active is released afterwards.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+from conformance.checks import (
+    Deviation,
+    messages_of,
+    sequence_step_conformance,
+    status_after_command,
+)
+from conformance.engine import SuiteError
+from conformance.suite._cases import make_case
+from conformance.suite._driver import Driver
+from conformance.suite._errors import stimulate
+from conformance.transport import (
+    ControlChannel,
+    DeadlineExceeded,
+    LinkError,
+    MonitoringChannel,
+    ReceivedMessage,
+)
+
+if TYPE_CHECKING:
+    from conformance.engine import Case, CaseContext
+    from conformance.spec import SequenceSpec, SpecSet, Step
+
+#: How long a step may take to produce its messages (a reboot or a connection-drop detection is slow).
+STEP_WAIT_S = 10.0
+#: Stimuli that assert a condition ("estop 1") and the command that releases it.
+RELEASES = {
+    "estop": "estop 0",
+    "pstop1": "pstop1 0",
+    "pstop2": "pstop2 0",
+    "minor-error": "minor-error 0",
+    "torque-limit": "torque-limit 0",
+}
+
+
+class _Observer:
+    """Messages of a sequence on the control and the monitoring port, across reconnections."""
+
+    def __init__(self, driver: Driver) -> None:
+        self.driver = driver
+        self.monitor: MonitoringChannel | None = None
+        self._open_monitor()
+        self.last_control: ControlChannel | None = self._control_if_open()
+
+    def _open_monitor(self) -> None:
+        try:
+            self.monitor = self.driver.ctx.open_monitor()
+        except LinkError:
+            self.monitor = None
+
+    def marks(self) -> tuple[ControlChannel | None, int, MonitoringChannel | None, int]:
+        """Where the step starts on each port; a connection opened since the last step counts whole
+        (what a robot sends on connection, e.g. [3086][2] after a drop, belongs to the step)."""
+        control = self._control_if_open()
+        fresh = control is not self.last_control
+        self.last_control = control
+        monitor = self.monitor
+        return (
+            control,
+            0 if control is None or fresh else control.mark(),
+            monitor,
+            monitor.mark() if monitor is not None else 0,
+        )
+
+    def _control_if_open(self) -> ControlChannel | None:
+        try:
+            return self.driver.control
+        except LinkError:
+            return None
+
+    def observed(
+        self, start: tuple[ControlChannel | None, int, MonitoringChannel | None, int], port: str | None
+    ) -> list[ReceivedMessage]:
+        control_then, control_mark, monitor_then, monitor_mark = start
+        received: list[ReceivedMessage] = []
+        if port in (None, "control"):
+            if control_then is not None:
+                received += control_then.since(control_mark)
+            current = self._control_if_open() if control_then is None or control_then.closed else control_then
+            if current is not None and current is not control_then:
+                received += current.since(0)
+        if port in (None, "monitoring"):
+            if monitor_then is not None:
+                received += monitor_then.since(monitor_mark)
+            if self.monitor is not None and self.monitor is not monitor_then:
+                received += self.monitor.since(0)
+        return sorted(received, key=lambda r: r.time)
+
+    def wait_event(self, timeout: float) -> None:
+        """Block until the monitoring port says something (it does every cycle), or reconnect it."""
+        monitor = self.monitor
+        if monitor is None or monitor.closed:
+            self._open_monitor()
+            if self.monitor is None:
+                time.sleep(min(timeout, 0.2))  # the robot is rebooting: no event to wait for yet
+            return
+        try:
+            monitor.wait_for(lambda _r: True, timeout=timeout, since=monitor.mark())
+        except DeadlineExceeded:
+            return
+        except LinkError:
+            self._open_monitor()
+
+
+def _complete(step: Step, messages: Sequence[ReceivedMessage]) -> bool:
+    expectation = step.expect
+    if expectation is None:
+        return True
+    findings = sequence_step_conformance(
+        [m for m in expectation.messages if not m.optional],
+        messages_of(messages),
+        expectation.any_order,
+        "",
+        "",
+        "",
+    )
+    return not findings
+
+
+Marks = tuple[ControlChannel | None, int, MonitoringChannel | None, int]
+
+
+def _run_step(
+    driver: Driver,
+    observer: _Observer,
+    sequence: SequenceSpec,
+    step: Step,
+    label: str,
+    judged: bool,
+    previous: Marks | None = None,
+) -> Marks:
+    """Run one step; returns where it started. A step that only waits continues the previous window:
+    what it waits for may already have come while the previous step's messages were awaited."""
+    start = previous if previous is not None and not step.stimulus and not step.send else observer.marks()
+    if step.stimulus:
+        stimulate(driver, step.stimulus)
+    text = ""
+    sent_on: ControlChannel | None = None
+    if step.send:
+        text = step.send if "(" in step.send else f"{step.send}()"
+        sent_on = driver.control
+        sent_on.send(text)
+    expectation = step.expect
+    if expectation is not None:
+        deadline = time.monotonic() + driver.wait_s(STEP_WAIT_S)
+        ports = {m.port for m in expectation.messages}
+        port = ports.pop() if len(ports) == 1 else None
+        while True:
+            messages = observer.observed(start, port)
+            if _complete(step, messages) or time.monotonic() >= deadline:
+                break
+            if sent_on is not None and sent_on.closed:
+                # The robot closed the connection the command went out on (a drop, a watchdog expiry):
+                # "sending reopens the control connection" — send it once more on the new one.
+                sent_on = None
+                driver.control.send(text)
+            observer.wait_event(min(0.5, max(0.01, deadline - time.monotonic())))
+        messages = observer.observed(start, port)
+        if judged:
+            driver.judge(
+                sequence_step_conformance,
+                expectation.messages,
+                messages_of(messages),
+                expectation.any_order,
+                sequence.id,
+                sequence.section,
+                label,
+            )
+        elif not _complete(step, messages):
+            raise SuiteError(
+                f"{sequence.id}: {label} did not produce {[m.code for m in expectation.messages]}"
+            )
+    if not judged:
+        return start
+    if step.status:
+        driver.judge(
+            status_after_command,
+            driver.status_message(),
+            dict(step.status),
+            sequence.id,
+            sequence.section,
+            label,
+        )
+    for refusal in step.refused:
+        text = refusal.send if "(" in refusal.send else f"{refusal.send}()"
+        exchange = driver.exchange(text)
+        if exchange.code != refusal.code:
+            driver.report(
+                Deviation(
+                    sequence.id,
+                    sequence.section,
+                    f"{text} refused with [{refusal.code}] during {label}",
+                    str(exchange.message) if exchange.message else "no reply",
+                    f"{label}: {text} was not refused as documented",
+                    exchange.transcript,
+                )
+            )
+    return start
+
+
+def _describe(step: Step, index: int) -> str:
+    what = step.stimulus or step.send or "wait"
+    return f"step {index} ({what})"
+
+
+def _needs(specs: SpecSet, sequence: SequenceSpec) -> list[str]:
+    needs = [need for need in sequence.needs]
+    for step in sequence.all_steps():
+        for text in [step.send or "", *(refusal.send for refusal in step.refused)]:
+            command = specs.command(text) if text and _known(specs, text) else None
+            if command is not None and (command.execution == "queued" or command.category == "motion"):
+                needs.append("motion")
+    if any(need.startswith("stimulus:") for need in needs):
+        needs.append("stimulus")
+    return sorted(set(needs))
+
+
+def _known(specs: SpecSet, text: str) -> bool:
+    try:
+        specs.command(text)
+    except KeyError:
+        return False
+    return True
+
+
+def sequence_case(specs: SpecSet, sequence: SequenceSpec) -> Case:
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        driver.known_state(activated=True)
+        observer = _Observer(driver)
+        asserted: list[str] = []
+        try:
+            for index, step in enumerate(sequence.setup, start=1):
+                _run_step(driver, observer, sequence, step, f"setup {_describe(step, index)}", judged=False)
+            marks: Marks | None = None
+            for index, step in enumerate(sequence.steps, start=1):
+                if step.stimulus:
+                    asserted.append(step.stimulus)
+                marks = _run_step(driver, observer, sequence, step, _describe(step, index), True, marks)
+        finally:
+            _recover(driver, observer, sequence, asserted)
+
+    stimuli = [need.split(":", 1)[1] for need in sequence.needs if need.startswith("stimulus:")]
+    return make_case(
+        specs,
+        sequence.id,
+        sequence.title,
+        run,
+        requirements=list(sequence.errata),
+        section=sequence.section,
+        markers=["safety"],
+        needs=_needs(specs, sequence),
+        planned=tuple(f"stimulus {name}" for name in stimuli),
+        budget_s=60.0,
+    )
+
+
+def _recover(driver: Driver, observer: _Observer, sequence: SequenceSpec, asserted: list[str]) -> None:
+    """Recovery steps (never verdicts), then release every stimulus still asserted, then a known state."""
+    for step in sequence.recovery:
+        try:
+            _run_step(driver, observer, sequence, step, "recovery", judged=False)
+        except (SuiteError, LinkError):
+            continue
+    releases = [
+        RELEASES[s.split(" ", 1)[0]] for s in asserted if s.split(" ", 1)[0] in RELEASES and s.endswith(" 1")
+    ]
+    if releases or asserted:
+        for text in [*releases, "reset"]:
+            try:
+                driver.ctx.stimulus().send(text, timeout=driver.wait_s(5.0))
+            except LinkError:
+                continue
+    for text in ("ConnectionWatchdog(0)", "ResetError()", "ResumeMotion()"):
+        try:
+            driver.exchange(text)
+        except LinkError:
+            continue
+    driver.known_state(activated=True)
+
+
+def sequence_cases(specs: SpecSet) -> list[Case]:
+    return [sequence_case(specs, sequence) for sequence in specs.sequences.values()]
