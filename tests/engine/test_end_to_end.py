@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 import sys
 import time
@@ -71,3 +72,35 @@ def test_list_and_dry_run_of_the_real_suite_connect_to_nothing(tmp_path: Path) -
     assert dry.returncode == 0, dry.stderr
     assert "nothing is connected" in dry.stdout
     assert not (tmp_path / "r").exists()
+
+
+@pytest.mark.usefixtures("suite_available")
+def test_against_a_target_without_allow_motion_no_motion_command_goes_over_the_wire(tmp_path: Path) -> None:
+    from scapy.all import TCP, rdpcap
+
+    from conformance.emulator import EmulatorConfig, EmulatorThread
+    from conformance.engine import motion_command_names
+    from conformance.spec import load_specs
+
+    motion = {name.lower() for name in motion_command_names(load_specs().commands.values())}
+    with EmulatorThread(EmulatorConfig(stimulus_port=None)) as emulator:
+        completed = _meca_conformance(
+            "run", "--profile", "quick", "--report-dir", "r", "--target", "127.0.0.1",
+            "--control-port", str(emulator.control_port), "--monitor-port", str(emulator.monitor_port),
+            cwd=tmp_path,
+        )  # fmt: skip
+        control_port = emulator.control_port
+    assert completed.returncode in (0, 1), completed.stderr[-2000:]
+    report = json.loads((tmp_path / "r" / "report.json").read_text())
+    assert report["target"]["emulated"] is False
+    sent = bytearray()
+    for packet in rdpcap(str(tmp_path / "r" / "capture.pcap")):
+        if packet[TCP].dport == control_port:
+            sent += bytes(packet[TCP].payload)
+    names = {
+        frame.split(b"(", 1)[0].strip().lstrip(b"-").decode("ascii", "replace").lower()
+        for frame in re.split(rb"[\x00\r\n]", bytes(sent))
+    }
+    assert not names & motion, f"motion commands sent to a real target: {sorted(names & motion)}"
+    skipped = [entry for entry in report["cases"] if entry["outcome"] == "skipped"]
+    assert any("without --allow-motion" in (entry["reason"] or "") for entry in skipped)
