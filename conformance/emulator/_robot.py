@@ -1034,6 +1034,18 @@ class RobotCore:
     # ----------------------------------------------------------------------------------------------
     # Real-time monitoring selection (RC › SetRealTimeMonitoring)
     # ----------------------------------------------------------------------------------------------
+    def all_realtime_codes(self) -> tuple[int, ...]:
+        """What ``All`` enables: the codes commands.yaml lists for SetRealTimeMonitoring (RC p. 209),
+        else the page's 13 codes (2250/2251 stay selectable by code)."""
+        rule = self.catalog.lookup("SetRealTimeMonitoring")
+        if rule is not None and rule.args and rule.args[0].values:
+            listed = tuple(
+                int(v) for v in rule.args[0].values if isinstance(v, int) and not isinstance(v, bool)
+            )
+            if listed:
+                return listed
+        return tuple(code for code in REALTIME_CODES if code not in (2250, 2251))
+
     def resolve_realtime_items(self, items: Iterable[Value]) -> tuple[int, ...]:
         """Codes or names, or ``All``; unknown items are an argument error."""
         names = {name.lower(): code for code, name in REALTIME_CODES.items()}
@@ -1041,7 +1053,7 @@ class RobotCore:
         for item in items:
             text = str(item).strip()
             if text.lower() == "all":
-                codes.extend(REALTIME_CODES)
+                codes.extend(self.all_realtime_codes())
                 continue
             number = parse_int(text) if not isinstance(item, int) else item
             if number is None and isinstance(item, float) and item.is_integer():

@@ -152,7 +152,7 @@ def test_sync_cmd_queue_echoes_its_marker(control: Wire) -> None:
 
 
 def test_real_time_monitoring_selection_is_read_back(control: Wire) -> None:
-    assert control.request("SetRealTimeMonitoring(All)").body.count(",") == 14  # 13 + 2250, 2251
+    assert control.request("SetRealTimeMonitoring(All)").body.count(",") == 12  # the 13 codes of RC p. 209
     reply = control.request("SetRealTimeMonitoring(TargetCartPos)")
     assert (reply.code, reply.body) == (2117, "2201")
     assert control.request("GetRealTimeMonitoring").body == "2201"
