@@ -811,7 +811,7 @@ codes:
     tables: [response]
     title: Motion resumed
     payload: {text: "Motion resumed."}
-    commands: [ResumeMotion]
+    commands: [ResumeMotion, ResetPStop2]
     ports: [control]
     error_mode: none
     robots: [mcs500]
@@ -1115,7 +1115,7 @@ codes:
     tables: [response]
     title: Generic command success
     payload: {text: "Command successful. …"}
-    commands: []
+    commands: [EnableEtherNetIp, EnableProfinet, LogTrace, LogUserCommands, RebootRobot, SetMonitoringInterval, SetNetworkOptions, SetRobotName, SetRtc, SwitchToEtherCat]
     ports: [control]
     error_mode: none
     robots: [mcs500]
@@ -2021,7 +2021,7 @@ codes:
     tables: [response, monitoring]
     title: Temperatures (online chapter only)
     payload: {fields: [t, tau_baseboard, tau_psu, tau_safe_mcu, tau1, tau2, tau3, tau4], types: [timestamp, float, float, float, float, float, float, float]}
-    commands: []
+    commands: [GetRtTemperature]
     ports: [control, monitoring]
     chg: false
     opt: true
@@ -2034,7 +2034,7 @@ codes:
     tables: [response, monitoring]
     title: Motor I2t values (online chapter only)
     payload: {fields: [t, i2t1, i2t2, i2t3, i2t4], types: [timestamp, float, float, float, float]}
-    commands: []
+    commands: [GetRtI2t]
     ports: [control, monitoring]
     chg: false
     opt: true

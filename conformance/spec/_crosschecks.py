@@ -188,6 +188,29 @@ def _code_exists(parts: SpecParts) -> Iterator[Problem]:
                 )
 
 
+@_rule("producers-agree")
+def _producers_agree(parts: SpecParts) -> Iterator[Problem]:
+    # codes.yaml and commands.yaml state the same fact from both ends (Table 2's "Command" column):
+    # when they disagree, a check judging a reply by its code would contradict one judging it by its
+    # command. An accepted reading (another source's attribution) counts as a producer too.
+    producers: dict[int, set[str]] = {}
+    for code in parts.codes:
+        names = producers.setdefault(code.code, set(code.commands))
+        for reading in code.readings:
+            if reading.accepted:
+                names.update(reading.commands)
+    for command in parts.commands:
+        for number in command.replies:
+            names = producers.get(number)
+            if names is not None and command.name not in names:
+                yield Problem(
+                    COMMANDS,
+                    command.id,
+                    "producers-agree",
+                    f"replies: {number} does not name {command.name} among its commands in {CODES}",
+                )
+
+
 @_rule("command-exists")
 def _command_exists(parts: SpecParts) -> Iterator[Problem]:
     known = {command.name for command in parts.commands}

@@ -21,6 +21,7 @@ RULES: Mapping[str, str] = MappingProxyType(
         "spec-version": "every file that states spec_version states the same one",
         "code-exists": "every code named in commands.yaml and safety.yaml has an entry in codes.yaml",
         "command-exists": "every command named by codes, readbacks and sequence steps has an entry",
+        "producers-agree": "a command's success reply names the command among the code's producers",
         "errata-exists": "every errata reference names an entry of errata.yaml",
         "affects-exists": "every requirement id an erratum affects exists",
         "robot-model": "robots/<model>.yaml states model: <model> (profile keys resolve by file name)",

@@ -205,6 +205,16 @@ def test_lint_rejects_a_safety_step_expecting_a_code_missing_from_codes_yaml(spe
     specs.assert_rejected("safety.yaml", sequence["id"], "code-exists")
 
 
+@breaks("producers-agree")
+def test_lint_rejects_a_reply_whose_code_does_not_name_the_command(specs: SpecTree) -> None:
+    command = specs.first("commands.yaml", "commands", lambda entry: entry.get("replies"))
+    code = next(c for c in specs.entries("codes.yaml", "codes") if c["code"] == command["replies"][0])
+    code["commands"] = [name for name in code.get("commands", []) if name != command["name"]]
+    code["readings"] = [r for r in code.get("readings", []) if command["name"] not in r.get("commands", [])]
+    problem = specs.assert_rejected("commands.yaml", command["id"], "producers-agree")
+    assert str(command["replies"][0]) in problem.message
+
+
 @breaks("command-exists")
 def test_lint_rejects_a_producer_command_missing_from_commands_yaml(specs: SpecTree) -> None:
     code = specs.first("codes.yaml", "codes")
