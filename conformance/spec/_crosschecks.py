@@ -201,8 +201,8 @@ def _producers_agree(parts: SpecParts) -> Iterator[Problem]:
                 names.update(reading.commands)
     for command in parts.commands:
         for number in command.replies:
-            names = producers.get(number)
-            if names is not None and command.name not in names:
+            known = producers.get(number)
+            if known is not None and command.name not in known:
                 yield Problem(
                     COMMANDS,
                     command.id,
