@@ -23,7 +23,9 @@ if TYPE_CHECKING:
 class ChannelFactory(Protocol):
     """Opens connections to the target; every byte goes through ``recorder``."""
 
-    def open_control(self, recorder: Recorder, guard: MotionGuard, timeout: float) -> ControlChannel: ...
+    def open_control(
+        self, recorder: Recorder, guard: MotionGuard, timeout: float, read_banner: bool = True
+    ) -> ControlChannel: ...
 
     def open_monitor(self, recorder: Recorder, timeout: float) -> MonitoringChannel: ...
 
@@ -36,10 +38,14 @@ class TransportChannelFactory:
     def __init__(self, target: Target) -> None:
         self.target = target
 
-    def open_control(self, recorder: Recorder, guard: MotionGuard, timeout: float) -> ControlChannel:
+    def open_control(
+        self, recorder: Recorder, guard: MotionGuard, timeout: float, read_banner: bool = True
+    ) -> ControlChannel:
         from conformance.engine._guarded import GuardedControlChannel
 
-        channel = GuardedControlChannel.connect(self.target.host, self.target.control_port, recorder, timeout)
+        channel = GuardedControlChannel.connect(
+            self.target.host, self.target.control_port, recorder, timeout, read_banner=read_banner
+        )
         if not isinstance(channel, GuardedControlChannel):  # connect() builds cls(...): always true
             channel.close()
             raise SuiteError("the transport did not open a guarded control channel")
@@ -86,9 +92,11 @@ class TrackingFactory:
             self.consecutive_failures += 1
             self.last_failure = describe_error(error)
 
-    def open_control(self, recorder: Recorder, guard: MotionGuard, timeout: float) -> ControlChannel:
+    def open_control(
+        self, recorder: Recorder, guard: MotionGuard, timeout: float, read_banner: bool = True
+    ) -> ControlChannel:
         try:
-            channel = self.inner.open_control(recorder, guard, timeout)
+            channel = self.inner.open_control(recorder, guard, timeout, read_banner)
         except Exception as error:
             self._failed(error)
             raise
@@ -228,7 +236,9 @@ class DryChannelFactory:
     def __init__(self, log: DryLog) -> None:
         self.log = log
 
-    def open_control(self, recorder: Recorder, guard: MotionGuard, timeout: float) -> ControlChannel:
+    def open_control(
+        self, recorder: Recorder, guard: MotionGuard, timeout: float, read_banner: bool = True
+    ) -> ControlChannel:
         return cast("ControlChannel", DryControlChannel(self.log, guard))
 
     def open_monitor(self, recorder: Recorder, timeout: float) -> MonitoringChannel:

@@ -185,11 +185,16 @@ class CaseContext:
             self._owned.append(channel)
         return channel
 
-    def open_control(self) -> ControlChannel:
-        """Another control connection (closed at case end); the endpoint may refuse it with 3001."""
+    def open_control(self, *, read_banner: bool = True) -> ControlChannel:
+        """Another control connection (closed at case end); the endpoint may refuse it with 3001.
+
+        ``read_banner=False`` returns as soon as TCP connects, to observe what the endpoint sends first.
+        Cases open connections only through the context: that is what keeps ``--dry-run`` off the
+        network and the motion guard on every connection.
+        """
         self._check_alive()
         channel: ControlChannel = self._own(
-            self._factory.open_control(self.recorder, self._guard.fork(), self.connect_timeout)
+            self._factory.open_control(self.recorder, self._guard.fork(), self.connect_timeout, read_banner)
         )
         return channel
 

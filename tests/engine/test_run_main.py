@@ -322,3 +322,21 @@ def test_the_shared_session_retries_while_the_endpoint_still_holds_the_previous_
         assert run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases) == 0
         assert endpoint.accepted == 3
     assert _report(tmp_path)["target"]["banner"] == "[3000][Connected to MCS500 v11.1.4.]"  # type: ignore[index]
+
+
+def test_a_case_can_open_a_control_connection_without_waiting_for_the_banner(tmp_path: Path) -> None:
+    seen: list[int | None] = []
+
+    def first_message(ctx: object) -> None:
+        from conformance.engine import CaseContext
+
+        assert isinstance(ctx, CaseContext)
+        ctx.release_control()
+        channel = ctx.open_control(read_banner=False)
+        assert channel.banner is None
+        seen.append(channel.wait_for(lambda _message: True, timeout=ctx.timeout(5)).code)
+
+    with FakeEndpoint() as endpoint:
+        cases = CaseSet([case("PROTO-BANNER", first_message)])
+        assert run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases) == 0
+    assert seen == [3000]
