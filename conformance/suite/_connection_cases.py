@@ -171,16 +171,19 @@ def second_control_case(specs: SpecSet) -> Case:
             )
         finally:
             second.close()
-        exchange = driver.exchange("GetStatusRobot()", channel=first)
-        if exchange.message is None or exchange.message.code != 2007:
+        try:
+            answer = driver.exchange("GetStatusRobot()", channel=first).message
+            observed = str(answer) if answer is not None else "no reply"
+        except LinkError as error:  # the endpoint stopped answering or closed it: that is the observation
+            answer, observed = None, f"no reply ({error})"
+        if answer is None or answer.code != 2007:
             driver.report(
                 Deviation(
                     single,
                     single_section,
                     "the first control connection keeps working",
-                    str(exchange.message) if exchange.message else "no reply",
+                    observed,
                     "the first control connection stopped answering after a second one was attempted",
-                    exchange.transcript,
                 )
             )
 

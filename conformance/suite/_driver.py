@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from conformance.checks import (
+    STATUS_FIELDS,
     Deviation,
     Finding,
     Note,
@@ -21,7 +22,6 @@ from conformance.checks import (
     payload_conforms,
     select_checks,
     soften_open,
-    status_values,
     values_of,
 )
 from conformance.engine import SuiteError
@@ -104,6 +104,17 @@ def pick_reply(
         ):
             return received
     return None
+
+
+def _leading_status(message: RobotMessage) -> dict[str, int]:
+    """The [2007] fields that are integers, in documented order (a short status keeps what it has)."""
+    values: dict[str, int] = {}
+    for name, text in zip(STATUS_FIELDS, values_of(message), strict=False):
+        try:
+            values[name] = int(text)
+        except ValueError:
+            break
+    return values
 
 
 class Driver:
@@ -245,19 +256,17 @@ class Driver:
 
     # ------------------------------------------------------------------ state
     def status(self) -> dict[str, int]:
-        """The [2007] fields now (GetStatusRobot); a robot that cannot tell its status fails the case."""
+        """The [2007] fields now (GetStatusRobot), as many as the reply has (judged by the status cases).
+
+        A robot whose status cannot be read at all fails the case (suite error): nothing can be judged.
+        """
         exchange = self.exchange("GetStatusRobot()", check_payload=False)
-        message = exchange.message
-        values = status_values(message) if message is not None else None
-        if values is None:
-            for received in reversed(exchange.messages):
-                if received.message is not None and received.message.code == 2007:
-                    values = status_values(received.message)
-                    if values is not None:
-                        break
-        if values is None:
-            raise SuiteError(f"GetStatusRobot gave no readable [2007] status ({message})")
-        return values
+        for received in [exchange.reply, *reversed(exchange.messages)]:
+            if received is not None and received.message is not None and received.message.code == 2007:
+                values = _leading_status(received.message)
+                if values:
+                    return values
+        raise SuiteError(f"GetStatusRobot gave no readable [2007] status ({exchange.message})")
 
     def status_message(self) -> RobotMessage | None:
         exchange = self.exchange("GetStatusRobot()", check_payload=False)

@@ -95,8 +95,15 @@ def joint_limit_enters(driver: Driver) -> None:
         driver.activate()
         target = list(current)
         target[0] = current[0] + step
+        mark = driver.control.mark()
         exchange = driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in target) + ")")
         code = exchange.code
+        if code != 1007:
+            # Checked when the move executes (Table 1; MC › MoveJoints): the error may come later.
+            try:
+                code = driver.wait_for({1007}, since=mark, timeout=5.0).code
+            except DeadlineExceeded:
+                pass
         spec = specs.codes.get(code) if code is not None else None
         if code != 1007 or spec is None:
             command = specs.commands["MoveJoints"]
