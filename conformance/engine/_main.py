@@ -8,13 +8,14 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import socket
 import sys
 from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, TextIO
+from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 
 from conformance.engine._baseline import Baseline, BaselineError, load_baseline
-from conformance.engine._case import Case, Outcome
+from conformance.engine._case import Case, Outcome, SuiteError
 from conformance.engine._channels import DryChannelFactory, DryLog, TransportChannelFactory, describe_error
 from conformance.engine._options import (
     DEFAULT_EMULATOR_VELOCITY_PERCENT,
@@ -151,8 +152,40 @@ def _target_from_args(args: argparse.Namespace) -> Target:
     )
 
 
+@contextlib.contextmanager
+def _no_network() -> Iterator[None]:
+    """While a dry run goes on, a case that connects around its context gets a suite error instead.
+
+    Cases are to open connections only through the context (which hands out recording channels in a
+    dry run); this makes "a dry run connects to nothing" hold even for a case that does not.
+    """
+
+    def refuse(*args: object, **kwargs: object) -> NoReturn:
+        raise SuiteError("dry run: the case tried to open a connection around its CaseContext")
+
+    create_connection, connect, connect_ex = (
+        socket.create_connection,
+        socket.socket.connect,
+        socket.socket.connect_ex,
+    )
+    socket.create_connection = refuse
+    socket.socket.connect = refuse  # type: ignore[method-assign]
+    socket.socket.connect_ex = refuse  # type: ignore[method-assign]
+    try:
+        yield
+    finally:
+        socket.create_connection = create_connection
+        socket.socket.connect = connect  # type: ignore[method-assign]
+        socket.socket.connect_ex = connect_ex  # type: ignore[method-assign]
+
+
 def _dry_run(args: argparse.Namespace, specs: Any, cases: Sequence[Case], out: TextIO) -> int:
     """Print what each case would send, connecting to nothing (docs/contracts.md, "Dry run")."""
+    with _no_network():
+        return _dry_run_cases(args, specs, cases, out)
+
+
+def _dry_run_cases(args: argparse.Namespace, specs: Any, cases: Sequence[Case], out: TextIO) -> int:
     if getattr(args, "target", None) is None:
         # The bundled emulator is not started: its ports would be chosen at start, so show placeholders.
         target = Target("127.0.0.1", 0, 0, stimulus_port=0, emulated=True)

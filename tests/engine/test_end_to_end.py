@@ -71,6 +71,7 @@ def test_list_and_dry_run_of_the_real_suite_connect_to_nothing(tmp_path: Path) -
     dry = _meca_conformance("run", "--dry-run", "--target", "192.0.2.1", "--report-dir", "r", cwd=tmp_path)
     assert dry.returncode == 0, dry.stderr
     assert "nothing is connected" in dry.stdout
+    assert "cannot connect" not in dry.stdout  # no case even tried the network
     assert not (tmp_path / "r").exists()
 
 
