@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 
 class Profile(enum.StrEnum):
@@ -70,7 +70,6 @@ class Target:
     emulated: bool = False
     banner: str | None = None
     firmware: str | None = None
-    extra: dict[str, str] = field(default_factory=dict)
 
     @property
     def motion_allowed_by_default(self) -> bool:
