@@ -33,6 +33,7 @@ MARKERS = {
     "error_mode": "error mode entry and reset (§3.3.1)",
 }
 _STATE = pytest.StashKey["_PluginState"]()
+_SUITE_DIRECTORY = pytest.StashKey[Path | None]()
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:
@@ -75,7 +76,13 @@ def pytest_configure(config: pytest.Config) -> None:
 
 
 def _suite_directory(config: pytest.Config) -> Path | None:
-    name = str(config.getoption("conformance_suite"))
+    """The directory of the suite package (found once per session), or None when there is none."""
+    if _SUITE_DIRECTORY not in config.stash:
+        config.stash[_SUITE_DIRECTORY] = _find_package_directory(str(config.getoption("conformance_suite")))
+    return config.stash[_SUITE_DIRECTORY]
+
+
+def _find_package_directory(name: str) -> Path | None:
     try:
         spec = importlib.util.find_spec(name)
     except (ImportError, ValueError):
