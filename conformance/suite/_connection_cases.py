@@ -41,10 +41,7 @@ def _rule(specs: SpecSet, rule_id: str) -> tuple[str, str]:
 
 def _raw_control(driver: Driver) -> ControlChannel:
     """A control connection that does not wait for the banner (to observe what comes first)."""
-    target = driver.ctx.target
-    return ControlChannel.connect(
-        target.host, target.control_port, driver.ctx.recorder, driver.ctx.connect_timeout, read_banner=False
-    )
+    return driver.ctx.open_control(read_banner=False)
 
 
 def _first_message(channel: ControlChannel | MonitoringChannel, timeout: float) -> RobotMessage | None:
