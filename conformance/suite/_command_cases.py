@@ -4,6 +4,7 @@ unmet, wrong arity, boundary-outside arguments (Table 1: 1003 / 1005 / 1011 / 10
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING
 
@@ -67,13 +68,20 @@ UNDO: dict[str, tuple[str, ...]] = {
     "PauseMotion": ("ResumeMotion()",),
     "ClearMotion": ("ResumeMotion()",),
     "StartSaving": ("StopSaving()",),
+    # RC › SetEob (p. 205) / SetEom (p. 206) have no readback: back to their boot values.
+    "SetEob": ("SetEob(1)",),
+    "SetEom": ("SetEom(0)",),
+    "VacuumGrip": ("VacuumRelease()",),
+    "VacuumGrip_Immediate": ("VacuumRelease_Immediate()",),
 }
 #: Arguments the suite uses instead of the example (the example would be unsafe or disruptive).
-SAFE_ARGS: dict[str, tuple[str, ...]] = {
+SAFE_ARGS: dict[str, Callable[[], tuple[str, ...]]] = {
     # Armed for long enough that the case always cancels it first (RC › ConnectionWatchdog).
-    "ConnectionWatchdog": ("30",),
-    "TcpDump": ("1",),
-    "LogTrace": ("meca-conformance",),
+    "ConnectionWatchdog": lambda: ("30",),
+    "TcpDump": lambda: ("1",),
+    "LogTrace": lambda: ("meca-conformance",),
+    # The robot's clock is set to now, never to the example's date (RC › SetRtc: Unix epoch seconds).
+    "SetRtc": lambda: (str(int(time.time())),),
 }
 #: Setup commands run before the accepted form (so that the command has something to act on).
 SETUP: dict[str, tuple[str, ...]] = {
@@ -129,7 +137,7 @@ def _skip_reason(specs: SpecSet, command: CommandSpec, ctx: CaseContext) -> str 
 
 def _arguments(specs: SpecSet, command: CommandSpec) -> list[str]:
     if command.name in SAFE_ARGS:
-        return list(SAFE_ARGS[command.name])
+        return list(SAFE_ARGS[command.name]())
     return valid_args(specs, command)
 
 
@@ -156,10 +164,16 @@ def _expected_status(driver: Driver, command: CommandSpec, args: Sequence[str]) 
     return expected
 
 
-def _same_value(sent: str, read: str) -> bool:
+#: How far a value read back may be from the one set (SetRtc: the clock runs on in between, RT › GetRtc).
+READBACK_TOLERANCE = {"SetRtc": 5.0}
+#: Settings not written back after the case (the suite sets the robot clock to now, never to the past).
+NOT_RESTORED = frozenset({"SetRtc"})
+
+
+def _same_value(sent: str, read: str, tolerance: float = 1e-6) -> bool:
     a, b = parse_float(sent), parse_float(read)
     if a is not None and b is not None:
-        return math.isclose(a, b, rel_tol=1e-6, abs_tol=1e-6)
+        return math.isclose(a, b, rel_tol=1e-6, abs_tol=tolerance)
     return sent.strip() == read.strip()
 
 
@@ -181,7 +195,9 @@ def _readback_findings(
     if command.readback and command.readback.startswith("GetRt"):
         return []  # real-time states (outputs, vacuum) follow with a delay: judged by their own cases
     compared = list(read[: len(sent)])
-    if len(compared) < len(sent) or not all(_same_value(s, r) for s, r in zip(sent, compared, strict=False)):
+    tolerance = READBACK_TOLERANCE.get(command.name, 1e-6)
+    same = all(_same_value(s, r, tolerance) for s, r in zip(sent, compared, strict=False))
+    if len(compared) < len(sent) or not same:
         return [
             Deviation(
                 command.id,
@@ -267,10 +283,11 @@ def accepted_case(specs: SpecSet, command: CommandSpec) -> Case:
         driver = Driver(ctx)
         _prepare(driver, command, state)
         planner = MotionPlanner(driver) if command.category == "motion" else None
+        velocity = planner.conservative_velocity() if planner is not None and planner.moves(command) else None
         if planner is not None and command.name in CARTESIAN_MOVES:
             planner.working_posture()
         args = planner.moving_args(command) if planner is not None else _arguments(specs, command)
-        before = driver.read_setting(command, args)
+        before = None if command.name in NOT_RESTORED else driver.read_setting(command, args)
         text = invocation(command.name, args)
         exchange: Exchange | None = None
         try:
@@ -297,6 +314,8 @@ def accepted_case(specs: SpecSet, command: CommandSpec) -> Case:
             driver.restore_setting(command, before)
             if planner is not None:
                 planner.return_home()
+            if velocity is not None:
+                driver.exchange(f"SetJointVel({velocity})")
 
     planned = (invocation(command.name, valid_args(specs, command)),)
     return make_case(
@@ -435,7 +454,7 @@ def in_error_case(specs: SpecSet, command: CommandSpec) -> Case:
 
 
 def arity_case(specs: SpecSet, command: CommandSpec) -> Case | None:
-    base = valid_args(specs, command)
+    base = _arguments(specs, command)
     wrong = wrong_arity(specs, command, base)
     if wrong is None:
         return None
@@ -481,9 +500,9 @@ def arity_case(specs: SpecSet, command: CommandSpec) -> Case | None:
 
 def range_case(specs: SpecSet, command: CommandSpec, invalid: InvalidValue, suffix: str) -> Case:
     state = _state_for(command)
-    base = valid_args(specs, command)
 
     def run(ctx: CaseContext) -> None:
+        base = _arguments(specs, command)
         reason = _skip_reason(specs, command, ctx)
         if reason is not None:
             ctx.skip(reason)

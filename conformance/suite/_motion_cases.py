@@ -53,10 +53,8 @@ def _motion_case(
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
         driver.known_state(activated=True)
-        velocity = driver.exchange("GetJointVel()").message
-        previous = values_of(velocity)[0] if velocity is not None and velocity.code == 2152 else None
-        driver.exchange(f"SetJointVel({number_text(ctx.options.velocity_percent)})")
         planner = MotionPlanner(driver)
+        previous = planner.conservative_velocity()
         try:
             body(driver, planner)
         finally:

@@ -11,7 +11,7 @@ from __future__ import annotations
 import itertools
 from typing import TYPE_CHECKING
 
-from conformance.checks import floats_of
+from conformance.checks import floats_of, values_of
 from conformance.engine import SuiteError
 from conformance.suite._arguments import number_text
 
@@ -80,6 +80,18 @@ class MotionPlanner:
     def joint_target(self) -> list[float]:
         current = self.joints()
         return [value + self._step(index, value) for index, value in enumerate(current)]
+
+    def moves(self, command: CommandSpec) -> bool:
+        """True for the commands whose accepted form moves the robot."""
+        return command.name.startswith("Move")
+
+    def conservative_velocity(self) -> str | None:
+        """Set the run's joint velocity (``--velocity``); returns the previous value to restore."""
+        reply = self.driver.exchange("GetJointVel()").message
+        previous = values_of(reply)[0] if reply is not None and reply.code == 2152 and reply.body else None
+        percent = number_text(self.driver.ctx.options.velocity_percent)
+        self.driver.exchange(f"SetJointVel({percent})")
+        return previous
 
     def working_posture(self) -> None:
         """Bend the elbow and lower the shaft a little when the arm is stretched (a singular posture)."""
