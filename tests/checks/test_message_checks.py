@@ -137,3 +137,51 @@ def test_monitoring_data_on_the_control_port_needs_control_port_monitoring() -> 
 def test_a_code_outside_the_tables_is_only_a_note() -> None:
     (finding,) = sent_on_documented_port(observed(b"[3033][1]", "control"), CODES)
     assert isinstance(finding, Note)
+
+
+def test_a_value_another_accepted_reading_allows_is_a_note() -> None:
+    from checks.builders import code
+    from conformance.spec import PayloadModel, Reading
+
+    standstill = code(
+        3085,
+        ("state",),
+        ("int",),
+        values={"state": (0, 2)},
+        readings=(
+            Reading(
+                source="3.3.10",
+                payload=PayloadModel(fields=("state",), types=("int",), values={"state": (0, 1, 2)}),
+                accepted=True,
+                errata="ERRATA-I-24",
+            ),
+        ),
+    )
+    (finding,) = payload_conforms(message("[3085][1]"), standstill)
+    assert isinstance(finding, Note)
+    assert isinstance(payload_conforms(message("[3085][7]"), standstill)[0], Deviation)
+
+
+def test_a_port_only_another_reading_gives_is_a_note() -> None:
+    from checks.builders import code
+    from conformance.spec import Reading
+
+    version = code(
+        2082,
+        ("version",),
+        ("string",),
+        ports=("monitoring",),
+        readings=(Reading(source="mecademicpy", ports=("control", "monitoring"), accepted=True),),
+    )
+    (finding,) = sent_on_documented_port(observed(b"[2082][11.1.4.4242]", "control"), {2082: version})
+    assert isinstance(finding, Note)
+
+
+def test_a_code_commands_name_as_a_reply_is_documented_on_the_control_port() -> None:
+    from checks.builders import code
+
+    version = code(2082, ("version",), ("string",), ports=("monitoring",))
+    found = sent_on_documented_port(
+        observed(b"[2082][11.1.4.4242]", "control"), {2082: version}, False, (), {2082}
+    )
+    assert found == []

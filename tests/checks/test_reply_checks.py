@@ -209,3 +209,40 @@ def test_a_banner_text_off_the_profile_pattern_is_a_note() -> None:
     banner = message("[3000][Connected to something else]")
     (finding,) = banner_received("PROTO-BANNER", "3.2.2", "monitoring", banner, r"MCS500")
     assert isinstance(finding, Note)
+
+
+def test_an_accessory_command_may_be_refused_for_a_missing_module_or_bank() -> None:
+    io_sim = command(
+        "GetIoSim",
+        category="accessory",
+        args=(ArgSpec(name="bid", type="int", values=(1,)),),
+        replies=(2056,),
+    )
+    assert (
+        reply_code_documented(
+            io_sim, message("[1044][There is no vacuum module present on this robot.]"), CODES
+        )
+        == []
+    )
+    assert reply_code_documented(io_sim, message("[1043][The specified IO bank is not present]"), CODES) == []
+
+
+def test_an_argument_may_get_the_range_error_its_spec_names() -> None:
+    io_sim = command("GetIoSim", category="accessory", args=(ArgSpec(name="bid", type="int", values=(1,)),))
+    reply = message("[1043][The specified IO bank is not present on this robot]")
+    assert invalid_argument_rejected(io_sim, "GetIoSim(2)", reply, range_error=1043) == []
+    assert invalid_argument_rejected(io_sim, "GetIoSim(2)", reply) != []
+
+
+def test_a_missing_module_masking_a_precondition_is_only_a_note() -> None:
+    grip = command(
+        "VacuumGrip",
+        category="accessory",
+        execution="queued",
+        requires=("activated", "not-in-error", "module-present"),
+        errors=(1005, 1011),
+    )
+    reply = message("[1044][There is no vacuum module present on this robot.]")
+    (refusal,) = precondition_refusal(grip, "activated", reply)
+    (in_error,) = refused_in_error_mode(grip, reply)
+    assert isinstance(refusal, Note) and isinstance(in_error, Note)

@@ -248,3 +248,9 @@ def test_an_alternate_code_and_a_missing_optional_message_are_notes() -> None:
     steps = [ExpectedMessage(3086, ("1",), alternates=(3081,)), ExpectedMessage(2004, optional=True)]
     findings = sequence_step_conformance(steps, [message("[3081][1]")], True, "SEQ-DROP", "3.3.6", "drop")
     assert [type(f) for f in findings] == [Note, Note]
+
+
+def test_a_state_code_that_is_also_periodic_may_come_twice_in_a_cycle() -> None:
+    stream = cycles(3)
+    stream.insert(6, message("[2228][1015001,0,0,5,0]"))  # WRF changed: chg message between the data
+    assert end_of_cycle_last(stream, CODES, "MON-END-OF-CYCLE", "3.2.3") == []
