@@ -79,3 +79,14 @@ def test_a_recorded_stream_is_split_into_messages_for_offline_judging() -> None:
     )
     assert [o.message.code for o in observed if o.message] == [3000, 2007]
     assert observed[1].port == "monitoring" and observed[1].time == 2.0
+
+
+def test_every_registered_check_is_shown_failing_by_a_test_of_its_own() -> None:
+    from pathlib import Path
+
+    here = Path(__file__).parent
+    text = "".join(
+        p.read_text(encoding="utf-8") for p in here.glob("test_*.py") if p.name != "test_registry.py"
+    )
+    untested = [name for name in registered_checks() if f"{name}(" not in text]
+    assert untested == []
