@@ -24,6 +24,8 @@ def test_the_suite_reports_a_deviation_on_the_broken_requirement(mutant: Mutant)
         f"{mutant.name} ({mutant.description}) was not flagged on {sorted(mutant.requirements - found)}\n"
         + verdicts.describe()
     )
+    # The endpoint's fault is a verdict, never an error of the suite or the link.
+    assert verdicts.errors() == [], verdicts.describe()
 
 
 def test_the_clean_emulator_gives_no_deviation_for_the_mutant_cases() -> None:
