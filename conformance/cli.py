@@ -35,6 +35,16 @@ def _port(text: str) -> int:
     return value
 
 
+def _percent(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a percentage: {text!r}") from None
+    if not 0 < value <= 100:
+        raise argparse.ArgumentTypeError(f"percentage out of range (0, 100]: {value:g}")
+    return value
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="meca-conformance", description=__doc__.splitlines()[0] if __doc__ else None)
     parser.add_argument("--version", action="store_true", help="print the version and exit")
@@ -55,6 +65,13 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--select", default=None, metavar="EXPR", help="only cases whose id matches EXPR")
     run.add_argument("--list", action="store_true", help="list the cases and exit")
     run.add_argument("--dry-run", action="store_true", help="print every command the run would send")
+    run.add_argument(
+        "--velocity",
+        type=_percent,
+        default=None,
+        metavar="PERCENT",
+        help="joint velocity of suite motion, % (default 10 on a real target, 100 on the bundled emulator)",
+    )
     run.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
 
     emulate = sub.add_parser("emulate", help="serve the reference MCS500 emulator")

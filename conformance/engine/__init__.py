@@ -25,7 +25,7 @@ from conformance.engine._channels import (
 )
 from conformance.engine._context import MOTION_NOT_ALLOWED, NO_STIMULUS_PORT, CaseContext, ControlSession
 from conformance.engine._guard import MotionGuard, motion_command_names
-from conformance.engine._main import add_engine_arguments, run_main
+from conformance.engine._main import run_main
 from conformance.engine._options import PROFILE_SETTINGS, Profile, ProfileSettings, RunOptions, Target
 from conformance.engine._runner import EXIT_DEVIATIONS, EXIT_ERROR, EXIT_OK, RunListener, Runner, RunRecord
 from conformance.engine._select import SelectionError, compile_selection, select_cases
@@ -64,7 +64,6 @@ __all__ = [
     "Target",
     "TrackingFactory",
     "TransportChannelFactory",
-    "add_engine_arguments",
     "compile_selection",
     "describe_error",
     "load_baseline",

@@ -39,17 +39,6 @@ class UsageError(Exception):
     """A problem with what the user asked for: one line on stderr, exit 2."""
 
 
-def add_engine_arguments(run_parser: argparse.ArgumentParser) -> None:
-    """Options of ``run`` beyond interfaces.md that the engine reads (cli.py adds them to ``run``)."""
-    run_parser.add_argument(
-        "--velocity",
-        type=float,
-        default=None,
-        metavar="PERCENT",
-        help=f"joint velocity for suite motion (default {DEFAULT_REAL_VELOCITY_PERCENT:g} on a real target)",
-    )
-
-
 def _fail(message: str) -> int:
     sys.stderr.write(f"{PROG}: error: {message}\n")
     sys.stderr.flush()
