@@ -106,6 +106,10 @@ def test_the_section_pattern_is_the_same_in_every_schema() -> None:
 
 
 def test_the_repository_schemas_are_the_ones_the_loader_uses() -> None:
+    # From a checkout the loader reads specs/schema itself; from an installed package, the copy the
+    # wheel ships (conformance/_specs/schema). Either way the content must be the repository's.
     from conformance.spec._location import schema_dir
 
-    assert Path(schema_dir()).resolve() == SCHEMA_DIR.resolve()
+    loaded = {path.name: path.read_bytes() for path in Path(schema_dir()).glob("*.json")}
+    repository = {path.name: path.read_bytes() for path in SCHEMA_DIR.glob("*.json")}
+    assert loaded == repository
