@@ -79,6 +79,36 @@ def _keys(mapping: object) -> list[Any]:
     return list(mapping.keys()) if isinstance(mapping, Mapping) else []
 
 
+def _errata_applied(specs: object, exercised: set[str]) -> set[str]:
+    """Errata whose reading was applied: one of the requirements an erratum affects was exercised.
+
+    An erratum is not a behaviour of its own; it is the reading the checks use when they judge the
+    requirements it names (errata.yaml ``affects``), so it is exercised exactly when one of those is.
+    """
+    errata = getattr(specs, "errata", None)
+    if not isinstance(errata, Mapping):
+        return set()
+    return {
+        erratum_id
+        for erratum_id, erratum in errata.items()
+        if any(affected in exercised for affected in getattr(erratum, "affects", ()))
+    }
+
+
+def _not_applicable(specs: object) -> set[str]:
+    """Requirements that do not apply to the profile's robot model (e.g. Meca500-only codes on an MCS500).
+
+    Meca500-only *commands* stay applicable: what an MCS500 answers them is itself judged
+    (commands.yaml ``other_robot_replies``); a Meca500-only *code* can never be produced by an MCS500.
+    """
+    robot = getattr(specs, "robot", None)
+    model = getattr(robot, "model", None)
+    codes = getattr(specs, "codes", None)
+    if model is None or not isinstance(codes, Mapping):
+        return set()
+    return {code.id for code in codes.values() if model not in getattr(code, "robots", (model,))}
+
+
 def coverage(record: RunRecord, tally: WireTally | None = None) -> dict[str, dict[str, Any]]:
     """The ``coverage`` object of report.json (``tally`` carries what earlier calls already read)."""
     specs = record.specs
@@ -90,7 +120,11 @@ def coverage(record: RunRecord, tally: WireTally | None = None) -> dict[str, dic
     sequence_ids = set(_keys(getattr(specs, "sequences", None)))
 
     exercised = record.exercised_requirements()
+    exercised |= _errata_applied(specs, exercised)
     known_exercised = exercised & requirement_ids if requirement_ids else exercised
+    not_applicable = _not_applicable(specs) & requirement_ids
+    applicable = requirement_ids - not_applicable
+    applied = known_exercised & applicable
     by_lower = {str(name).lower(): str(name) for name in command_names}
     sent = {by_lower[name.lower()] for name in tally.commands if name.lower() in by_lower}
     codes = set(tally.codes)
@@ -100,7 +134,11 @@ def coverage(record: RunRecord, tally: WireTally | None = None) -> dict[str, dic
         "requirements": {
             "total": len(requirement_ids),
             "exercised": len(known_exercised),
+            "not_applicable": len(not_applicable),
+            "percent_of_applicable": round(100.0 * len(applied) / len(applicable), 1) if applicable else 0.0,
             "exercised_ids": sorted(known_exercised),
+            "not_exercised_ids": sorted(applicable - known_exercised),
+            "not_applicable_ids": sorted(not_applicable),
             "unknown_ids": sorted(exercised - requirement_ids) if requirement_ids else [],
         },
         "commands": {"total": len(command_names), "exercised": len(sent), "exercised_names": sorted(sent)},
