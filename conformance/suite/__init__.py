@@ -17,6 +17,7 @@ from conformance.suite._error_cases import error_cases
 from conformance.suite._message_cases import all_messages_case, judge_transcript
 from conformance.suite._monitoring_cases import monitoring_cases
 from conformance.suite._motion_cases import motion_cases
+from conformance.suite._open_cases import open_cases
 from conformance.suite._sequence_cases import sequence_cases
 
 if TYPE_CHECKING:
@@ -33,6 +34,7 @@ def collect_cases(specs: SpecSet) -> list[Case]:
         *motion_cases(specs),
         *error_cases(specs),
         *sequence_cases(specs),
+        *open_cases(specs),
         all_messages_case(specs),
     ]
     seen: set[str] = set()

@@ -147,7 +147,16 @@ def all_messages_case(specs: SpecSet) -> Case:
         "PROTO-MESSAGE-FORMAT",
         "Every message received during the run: grammar, framing, blanks, payload and port",
         run,
-        requirements=["PROTO-ASCII", "PROTO-MESSAGE-NUL", "PROTO-NUMBER-FORMAT", "PROTO-MONITOR-NO-BLANKS"],
+        # The same pass judges blanks on the control port (open: noted) and descriptive texts (only the
+        # code is stable, §3.2: a changed text is noted), so those rules are exercised here too.
+        requirements=[
+            "PROTO-ASCII",
+            "PROTO-MESSAGE-NUL",
+            "PROTO-NUMBER-FORMAT",
+            "PROTO-MONITOR-NO-BLANKS",
+            "PROTO-CONTROL-BLANKS",
+            "PROTO-CODE-ONLY",
+        ],
         markers=["code"],
         budget_s=60.0,
     )

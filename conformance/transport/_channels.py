@@ -360,6 +360,20 @@ class MonitoringChannel(_MessageChannel):
     ) -> MonitoringChannel:
         return cls(cls._open(host, port, timeout), port, recorder)
 
+    def send_raw(self, data: bytes) -> int:
+        """Send bytes to the monitoring port (whether it reads them is left open, errata X-7)."""
+        mark = self.mark()
+        if self.closed:
+            raise LinkError(f"monitoring connection to port {self._port} is closed")
+        try:
+            self._sock.sendall(data)
+        except OSError as error:
+            raise LinkError(
+                f"cannot send on monitoring port {self._port}: {error.strerror or error}"
+            ) from None
+        self._recorder.record("monitor", "tx", data, self._port, self._connection_id, self._local_port)
+        return mark
+
     def collect(
         self, until: Callable[[list[ReceivedMessage]], bool], timeout: float = DEFAULT_TIMEOUT, since: int = 0
     ) -> list[ReceivedMessage]:
