@@ -369,9 +369,9 @@ sequences:
     setup:
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
-      - send: "SetJointVel(5)"
-      - send: "MoveJoints(90,90,-50,360)"
-        notes: "A long, slow joint move: the drop must happen while the robot is moving."
+      - send: "SetJointVel(1)"
+      - send: "MoveJointsRel(10,0,0,0)"
+        notes: "A short, very slow joint move near the current posture (several seconds at 1 %): the drop must happen while the robot is moving."
     steps:
       - stimulus: drop-connection
         expect: {messages: [{code: 3086, payload: ["1"], port: monitoring}]}
