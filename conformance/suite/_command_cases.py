@@ -37,7 +37,8 @@ if TYPE_CHECKING:
     from conformance.engine import Case, CaseContext
     from conformance.spec import CommandSpec, SpecSet
 
-#: Commands that would overwrite or run an offline program: sent to emulators only.
+#: Commands that would overwrite or run an offline program: sent to emulators only (the bundled one, or
+#: a target with a stimulus port).
 PROGRAM_COMMANDS = frozenset({"StartSaving", "StopSaving", "StartProgram"})
 #: The barrier the suite itself relies on; its own case is the barrier working at all.
 BARRIER_COMMAND = "SyncCmdQueue"
@@ -130,7 +131,9 @@ def _skip_reason(specs: SpecSet, command: CommandSpec, ctx: CaseContext) -> str 
         return f"{command.name} closes or disables the TCP/IP link: the suite never sends it"
     if command.name == "RebootRobot":
         return "RebootRobot restarts the robot: the suite never sends it"
-    if command.name in PROGRAM_COMMANDS and not ctx.target.emulated:
+    # Only emulators have a stimulus port (interfaces.md), so a target that names one is not a robot
+    # whose offline programs could be lost.
+    if command.name in PROGRAM_COMMANDS and not ctx.target.emulated and ctx.target.stimulus_port is None:
         return f"{command.name} would overwrite or run an offline program on the robot"
     return None
 
