@@ -11,6 +11,7 @@ from __future__ import annotations
 import enum
 from collections import deque
 from dataclasses import dataclass
+from typing import Generic, TypeVar
 
 from conformance.protocol._commands import Command, ParsedCommand, encode_command, parse_command
 from conformance.protocol._framing import Frame, FrameDecoder, FrameTooLong
@@ -87,67 +88,73 @@ class EndOfStream:
 
 ClientEvent = MessageReceived | MalformedMessage | EndOfStream
 RobotEvent = CommandReceived | MalformedCommand | CommandTooLong | EndOfStream
+_Event = TypeVar("_Event")
 
 
-class ClientConnection:
+class _StreamConnection(Generic[_Event]):
+    """The part both roles share: frames in, events queued, ``b""`` as the end of the stream."""
+
+    def __init__(self, decoder: FrameDecoder) -> None:
+        self._decoder = decoder
+        self._events: deque[_Event | EndOfStream] = deque()
+        self._ended = False
+
+    def receive_data(self, data: bytes) -> None:
+        if self._ended:
+            return
+        if data == b"":
+            self._ended = True
+            self._events.append(EndOfStream(self._decoder.pending))
+            return
+        for event in self._decoder.feed(data):
+            self._events.append(
+                self._too_long(event) if isinstance(event, FrameTooLong) else self._frame(event)
+            )
+
+    def next_event(self) -> _Event | EndOfStream | _Sentinel:
+        return self._events.popleft() if self._events else NEED_DATA
+
+    def _frame(self, frame: Frame) -> _Event:
+        raise NotImplementedError
+
+    def _too_long(self, event: FrameTooLong) -> _Event:
+        raise NotImplementedError
+
+
+class ClientConnection(_StreamConnection[MessageReceived | MalformedMessage]):
     """Client side: commands out, robot messages in (robot messages are NUL-separated, §3.2.3)."""
 
     def __init__(self, max_frame_length: int | None = None) -> None:
-        self._decoder = FrameDecoder(max_length=max_frame_length, accept_eol=False)
-        self._events: deque[ClientEvent] = deque()
-        self._ended = False
+        super().__init__(FrameDecoder(max_length=max_frame_length, accept_eol=False))
 
     def send_command(self, cmd: Command, terminator: bytes = b"\x00") -> bytes:
         return encode_command(cmd, terminator)
 
-    def receive_data(self, data: bytes) -> None:
-        if self._ended:
-            return
-        if data == b"":
-            self._ended = True
-            self._events.append(EndOfStream(self._decoder.pending))
-            return
-        for event in self._decoder.feed(data):
-            if isinstance(event, FrameTooLong):
-                issue = ProtocolIssue(IssueRule.FRAME_TOO_LONG, f"{event.length} bytes without NUL")
-                self._events.append(MalformedMessage(event.prefix, (issue,)))
-                continue
-            parsed = parse_message(event.data)
-            if parsed.message is None:
-                self._events.append(MalformedMessage(event.data, parsed.issues))
-            else:
-                self._events.append(MessageReceived(parsed.message, event.data, parsed.issues))
+    def _frame(self, frame: Frame) -> MessageReceived | MalformedMessage:
+        parsed = parse_message(frame.data)
+        if parsed.message is None:
+            return MalformedMessage(frame.data, parsed.issues)
+        return MessageReceived(parsed.message, frame.data, parsed.issues)
 
-    def next_event(self) -> ClientEvent | _Sentinel:
-        return self._events.popleft() if self._events else NEED_DATA
+    def _too_long(self, event: FrameTooLong) -> MalformedMessage:
+        issue = ProtocolIssue(IssueRule.FRAME_TOO_LONG, f"{event.length} bytes without NUL")
+        return MalformedMessage(event.prefix, (issue,))
 
 
-class RobotConnection:
+class RobotConnection(_StreamConnection[CommandReceived | MalformedCommand | CommandTooLong]):
     """Robot side: client commands in (NUL, LF or CR LF terminated, §3), robot messages out."""
 
     def __init__(self, max_frame_length: int | None = 4096, accept_eol: bool = True) -> None:
-        self._decoder = FrameDecoder(max_length=max_frame_length, accept_eol=accept_eol)
-        self._events: deque[RobotEvent] = deque()
-        self._ended = False
+        super().__init__(FrameDecoder(max_length=max_frame_length, accept_eol=accept_eol))
 
     def send_message(self, code: int, body: str) -> bytes:
         return encode_message(code, body)
 
-    def receive_data(self, data: bytes) -> None:
-        if self._ended:
-            return
-        if data == b"":
-            self._ended = True
-            self._events.append(EndOfStream(self._decoder.pending))
-            return
-        for event in self._decoder.feed(data):
-            if isinstance(event, FrameTooLong):
-                self._events.append(CommandTooLong(event.length, event.prefix))
-                continue
-            self._events.append(_command_event(event))
+    def _frame(self, frame: Frame) -> CommandReceived | MalformedCommand:
+        return _command_event(frame)
 
-    def next_event(self) -> RobotEvent | _Sentinel:
-        return self._events.popleft() if self._events else NEED_DATA
+    def _too_long(self, event: FrameTooLong) -> CommandTooLong:
+        return CommandTooLong(event.length, event.prefix)
 
 
 def _command_event(frame: Frame) -> CommandReceived | MalformedCommand:

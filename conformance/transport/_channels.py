@@ -239,6 +239,25 @@ class _MessageChannel:
                 self._condition.wait(remaining)
             return True
 
+    def send_raw(self, data: bytes) -> int:
+        """Send bytes as they are; returns the :meth:`mark` taken just before sending.
+
+        On the control port this is for framing tests (the motion guard does not look inside); on the
+        monitoring port, whether the robot reads anything at all is left open (errata X-7).
+        """
+        mark = self.mark()
+        if self.closed:
+            raise LinkError(f"{self.channel_name} connection to port {self._port} is closed")
+        try:
+            self._sock.sendall(data)
+        except OSError as error:
+            reason = error.strerror or error
+            raise LinkError(f"cannot send on {self.channel_name} port {self._port}: {reason}") from None
+        self._recorder.record(
+            self.channel_name, "tx", data, self._port, self._connection_id, self._local_port
+        )
+        return mark
+
     def close(self) -> None:
         with self._condition:
             if self._closed_by_us:
@@ -307,18 +326,6 @@ class ControlChannel(_MessageChannel):
             data = encode_command(cmd, terminator)
         return self.send_raw(data)
 
-    def send_raw(self, data: bytes) -> int:
-        """Send bytes as they are (framing tests); the motion guard does not look inside."""
-        mark = self.mark()
-        if self.closed:
-            raise LinkError(f"control connection to port {self._port} is closed")
-        try:
-            self._sock.sendall(data)
-        except OSError as error:
-            raise LinkError(f"cannot send on control port {self._port}: {error.strerror or error}") from None
-        self._recorder.record("control", "tx", data, self._port, self._connection_id, self._local_port)
-        return mark
-
     def request(
         self, cmd: Command | str, expect: MessageMatch, timeout: float = DEFAULT_TIMEOUT
     ) -> ReceivedMessage:
@@ -359,20 +366,6 @@ class MonitoringChannel(_MessageChannel):
         cls, host: str, port: int, recorder: Recorder, timeout: float = DEFAULT_TIMEOUT
     ) -> MonitoringChannel:
         return cls(cls._open(host, port, timeout), port, recorder)
-
-    def send_raw(self, data: bytes) -> int:
-        """Send bytes to the monitoring port (whether it reads them is left open, errata X-7)."""
-        mark = self.mark()
-        if self.closed:
-            raise LinkError(f"monitoring connection to port {self._port} is closed")
-        try:
-            self._sock.sendall(data)
-        except OSError as error:
-            raise LinkError(
-                f"cannot send on monitoring port {self._port}: {error.strerror or error}"
-            ) from None
-        self._recorder.record("monitor", "tx", data, self._port, self._connection_id, self._local_port)
-        return mark
 
     def collect(
         self, until: Callable[[list[ReceivedMessage]], bool], timeout: float = DEFAULT_TIMEOUT, since: int = 0
