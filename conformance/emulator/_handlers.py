@@ -259,6 +259,18 @@ FALLBACK_ARITY: dict[str, tuple[int, ...]] = {
     "ConnectionWatchdog": (1,),
 }
 TIME_SCALED_MIN = 1e-3
+#: Recovery mode caps joint velocity and acceleration at this fraction (RC › SetRecoveryMode p. 211:
+#: "significantly reduced", the value is not stated); a setter above it is answered [2051] (Table 2).
+RECOVERY_FRACTION = 0.1
+#: Setters whose value recovery mode limits, with the quantity the [2051] text names (Table 2 list).
+RECOVERY_LIMITED = {"SetJointVel": "Joint velocity", "SetJointAcc": "Joint acceleration"}
+#: Commands a robot that is saving a program executes without aborting the saving (RC › StartSaving
+#: p. 215: state-changing commands abort it with [1031]; Get* are executed, not recorded).
+ALLOWED_WHILE_SAVING = frozenset({"StartSaving", "StopSaving", "SyncCmdQueue"})
+#: Faults that ResetError cannot clear ([1025]; a reboot is needed): see ``Robot.stimulus_fault``.
+NON_RESETTABLE_FAULTS = frozenset({3006, 3009, 3046, 3047, 3050})
+#: Faults that are only reported (no error mode): see ``Robot.stimulus_fault``.
+REPORT_ONLY_FAULTS = frozenset({3014, 3042})
 #: Time the robot takes to come to a complete stop after a standstill fault (§3.3.10; not stated).
 STANDSTILL_STOP_TIME = 0.1
 
@@ -294,6 +306,14 @@ class Robot(RobotCore):
         if name in ("ActivateSim", "DeactivateSim") and self.activated:
             raise CommandRefused(1027)  # Table 1: simulation mode changes only while deactivated
         super().check_preconditions(name, rule, values)
+        if self.saving_program is not None and self.aborts_saving(name, rule):
+            self.saved_programs.pop(str(self.saving_program), None)
+            self.saving_program = None
+            raise CommandRefused(1031)
+
+    def aborts_saving(self, name: str, rule: CommandRule | None) -> bool:
+        """RC › StartSaving (p. 215): an instantaneous state-changing command aborts the saving ([1031])."""
+        return not (self.is_queued(name, rule) or name.startswith("Get") or name in ALLOWED_WHILE_SAVING)
 
     def is_queued(self, name: str, rule: CommandRule | None) -> bool:
         if rule is not None:
@@ -309,6 +329,9 @@ class Robot(RobotCore):
         if self.safety[3032] == 1 and int(self.setting_number("SetPStop2Cfg")) == 3:
             self.set_safety_state(3032, 1, repeat=True)
             return
+        if len(self.motion.queue) >= self.catalog.queue_capacity:
+            raise CommandRefused(1000)  # Table 1: "Maximum number of queued commands reached."
+        self.recovery_limitation(invocation)
         if self.saving_program is not None:
             self.saved_programs.setdefault(str(self.saving_program), []).append(
                 QueuedCommand(invocation.name, invocation.values, invocation.text)
@@ -318,6 +341,20 @@ class Robot(RobotCore):
         if invocation.name in ("SetConf", "SetConfTurn"):  # MC pp. 153-154: also disables automatic selection
             self.store_setting(invocation.name.replace("Set", "SetAuto", 1), (0,), active=False)
         self.enqueue(QueuedCommand(invocation.name, invocation.values, invocation.text))
+
+    def recovery_limitation(self, invocation: Invocation) -> None:
+        """Table 2 [2051]: in recovery mode a velocity or acceleration above its cap is limited."""
+        quantity = RECOVERY_LIMITED.get(invocation.name)
+        if quantity is None or not self.setting_number("SetRecoveryMode") or not invocation.values:
+            return
+        requested = parse_float(str(invocation.values[0]))
+        limit = RECOVERY_FRACTION * 100.0
+        if requested is not None and requested > limit:
+            text = (
+                f"{quantity} {self.format_value(requested)}% will be limited to "
+                f"{self.format_value(limit)}% due to recovery mode"
+            )
+            self.emit(2051, text, control=True, monitoring=True)
 
     def generic_command(self, invocation: Invocation) -> None:
         """A command of commands.yaml without a dedicated handler, answered from its entry."""
@@ -1201,7 +1238,7 @@ class Robot(RobotCore):
         scale = self.time_scale()
         fraction = min(self.active_number("SetJointVel"), self.active_number("SetJointVelLimit")) / 100.0
         if self.setting_number("SetRecoveryMode"):
-            fraction = min(fraction, 0.1)  # recovery mode: "significantly reduced" velocities (RC p. 211)
+            fraction = min(fraction, RECOVERY_FRACTION)  # recovery mode: "significantly reduced" velocities (RC p. 211)
         accel_fraction = self.active_number("SetJointAcc") / 100.0
         speed = tuple(v * fraction * scale for v in self.config.max_joint_speed)
         accel = tuple(a * accel_fraction * scale * scale for a in self.config.max_joint_accel)
@@ -1223,12 +1260,35 @@ class Robot(RobotCore):
     def joint_segment(self, item: QueuedCommand, now: float, target: JointVector) -> ActiveSegment:
         start = self.motion.joints
         if int(self.active_number("SetMoveMode")) == 1:
-            profile = TrapezoidProfile.for_duration(self.active_number("SetMoveDuration") / self.time_scale())
+            duration = self.active_number("SetMoveDuration") / self.time_scale()
+            fastest = self.fastest_joint_move(start, target)
+            if duration < fastest:
+                duration = self.move_duration_too_short(item, duration, fastest)
+            profile = TrapezoidProfile.for_duration(duration)
         else:
             speed, accel = self.joint_speed_and_accel()
             profile = joint_move_profile(start, target, speed, accel)
         resume = QueuedCommand("MoveJoints", item.values, item.text, target_joints=target)
         return ActiveSegment(JointSegment(now, start, target, profile), item, resume)
+
+    def fastest_joint_move(self, start: JointVector, target: JointVector) -> float:
+        """The shortest duration of a joint move at the top rated joint velocities and accelerations."""
+        scale = self.time_scale()
+        speed = tuple(v * scale for v in self.config.max_joint_speed)
+        accel = tuple(a * scale * scale for a in self.config.max_joint_accel)
+        return joint_move_profile(
+            start, target, (speed[0], speed[1], speed[2], speed[3]), (accel[0], accel[1], accel[2], accel[3])
+        ).duration
+
+    def move_duration_too_short(self, item: QueuedCommand, requested: float, fastest: float) -> float:
+        """MC › SetMoveDurationCfg (p. 161): severity 4 is an error [3051]; 0 and 1 move as fast as possible."""
+        if int(self.active_number("SetMoveDurationCfg")) == 4:
+            text = (
+                f"Move duration too short: {self.format_value(requested, 3)} s is too short. Fastest possible "
+                f"is {self.format_value(fastest, 3)} s. Command: '{item.text}'"
+            )
+            raise MotionFault(3051, text)
+        return fastest
 
     def _vector(self, item: QueuedCommand) -> JointVector:
         values = [float(v) if not isinstance(v, str) else float(parse_float(v) or 0.0) for v in item.values]
@@ -1305,7 +1365,15 @@ class Robot(RobotCore):
     def cartesian_segment(self, item: QueuedCommand, now: float, target: Pose) -> ActiveSegment:
         start_joints = self.motion.joints
         start_pose = self.current_pose(joints=start_joints)
-        target = Pose(target.x, target.y, target.z, shortest_rotation(start_pose.gamma, target.gamma))
+        gamma = shortest_rotation(start_pose.gamma, target.gamma)
+        if abs(abs(gamma - start_pose.gamma) - 180.0) < 1e-6:
+            # MC › MoveLin (p. 136): refused when the reorientation is exactly 180° (two possible paths).
+            text = (
+                "Linear move is blocked because a joint would rotate by more than 180deg. "
+                f"- Command: '{item.text}'"
+            )
+            raise MotionFault(1010, text)
+        target = Pose(target.x, target.y, target.z, gamma)
         elbow = self.elbow(start_joints) or None  # Cartesian moves stay in one workspace zone (BT)
         desired = self.desired_elbow()
         if desired is not None and elbow is not None and desired != elbow:
@@ -1521,8 +1589,26 @@ class Robot(RobotCore):
             self.set_safety_state(3087, 2)
 
     def stimulus_fault(self, code: int) -> None:
-        """A Table 1 hardware fault: error mode when activated (§3.3.1); 3006 cannot be reset."""
-        resettable = code != 3006
+        """A Table 1 fault the robot raises by itself (stimulus ``fault CODE``), sent on the control port.
+
+        - error mode when activated, cleared by ResetError (§3.3.1; codes.yaml ``enters``): 3005, 3026,
+          3027, 3029, 3037, 3041, 3043, 3044, 3049, and 3045 (not stated; Table 1: "sent when the robot is
+          in error due to an imminent collision");
+        - error mode that ResetError cannot clear — ResetError answers [1025], activation fails until a
+          reboot (``reboot`` stimulus, the power cycle the texts ask for): 3006 and 3046 (``not-resettable``,
+          errata X-5), and the not-stated 3009 ("Restart the robot"), 3047 ("power-cycle the robot") and
+          3050 (power lost: the robot "is going to shutdown"; the emulator does not switch itself off, it
+          stays in this error until the ``reboot`` stimulus stands in for the power coming back);
+        - reported only, no error mode (not stated; neither is a hardware fault of the running robot):
+          3014 (a saved offline program is damaged) and 3042 (the previous firmware update failed).
+
+        While deactivated every fault is reported without error mode (RC › ResetError); a non-resettable
+        one still blocks activation until the reboot.
+        """
+        if code in REPORT_ONLY_FAULTS:
+            self.reply(code, self.text_for(code))
+            return
+        resettable = code not in NON_RESETTABLE_FAULTS
         if not resettable:
             self.hardware_fault = True
         self.enter_error_mode(code, self.text_for(code), resettable=resettable)

@@ -15,7 +15,7 @@ if TYPE_CHECKING:
 OPERATION_MODES = {"locked": 0, "automatic": 1, "manual": 2}
 #: Table 1 faults the stimulus port can raise (docs/contracts.md "fault CODE").
 FAULT_CODES = frozenset(
-    {3005, 3006, 3009, 3026, 3027, 3029, 3037, 3041, 3043, 3044, 3045, 3046, 3047, 3049, 3050}
+    {3005, 3006, 3009, 3014, 3026, 3027, 3029, 3037, 3041, 3042, 3043, 3044, 3045, 3046, 3047, 3049, 3050}
 )
 
 

@@ -24,6 +24,7 @@ BUILTIN_TEXTS: dict[int, str] = {
     1026: "Deactivation needed to execute the command. - Command: '{command}'",
     1027: "Simulation mode can only be enabled/disabled while the robot is deactivated.",
     1030: "Already saving.",
+    1031: "Program saving aborted after receiving illegal command. - Command: '{command}'",
     1040: "Command failed.",
     1043: "The specified IO bank is not present on this robot",
     1044: "There is no vacuum module present on this robot.",
@@ -58,8 +59,10 @@ BUILTIN_TEXTS: dict[int, str] = {
     3004: "End of movement.",
     3005: "Error of motion.",
     3006: "Error of communication with drives",
+    3009: "Robot initialization failed due to an internal error. Restart the robot.",
     3012: "End of block.",
     3013: "End of offline program.",
+    3014: "Problem with saved program, save a new program.",
     3017: "No offline program saved.",
     3026: (
         "Robot's maintenance check has discovered a problem. Mecademic cannot guarantee correct movements. "
@@ -70,10 +73,20 @@ BUILTIN_TEXTS: dict[int, str] = {
     3036: "TCP dump capture stopped.",
     3037: "Pneumatic module error",
     3041: "Robot error due to imminent collision.",
+    3042: "Detected failure in previous firmware update. Please re-install the firmware again.",
     3043: "Excessive communication errors with external tool.",
     3044: "Abnormal communication error with external port.",
     3045: "Imminent collision detected, robot will decelerate now.",
+    3046: (
+        "Power-supply detected a non-resettable power error. Please check power connection"
+        " then power-cycle the robot"
+    ),
+    3047: (
+        "Robot failed to mount drive. Please try to power-cycle the robot. If the problem"
+        " persists contact Mecademic support."
+    ),
     3049: "Robot error at work zone limit",
+    3050: "A power lost error was detected, robot is going to shutdown",
 }
 
 

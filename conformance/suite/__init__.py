@@ -14,6 +14,7 @@ from conformance.suite._command_cases import command_cases
 from conformance.suite._connection_cases import connection_cases
 from conformance.suite._driver import Driver, Exchange
 from conformance.suite._error_cases import error_cases
+from conformance.suite._fault_cases import fault_cases
 from conformance.suite._message_cases import all_messages_case, judge_transcript
 from conformance.suite._monitoring_cases import monitoring_cases
 from conformance.suite._motion_cases import motion_cases
@@ -33,6 +34,7 @@ def collect_cases(specs: SpecSet) -> list[Case]:
         *monitoring_cases(specs),
         *motion_cases(specs),
         *error_cases(specs),
+        *fault_cases(specs),
         *sequence_cases(specs),
         *open_cases(specs),
         all_messages_case(specs),
