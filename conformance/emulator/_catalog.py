@@ -18,6 +18,8 @@ from conformance.emulator._kinematics import JointLimits, JointVector, ScaraGeom
 
 #: Used when specs/protocol.yaml gives no framing.max_command_length (Table 1, 3003: not stated).
 DEFAULT_MAX_COMMAND_LENGTH = 4096
+#: Motion-queue capacity when the robot profile gives none (CY Table 14 FifoSpace: 13,000 commands).
+DEFAULT_QUEUE_CAPACITY = 13000
 
 #: Factory joint limits (facts §7, BT › Joint positions): θ1 ±140°, θ2 ±145°, d3 −102…0 mm, θ4 ±3600°.
 DEFAULT_JOINT_LIMITS = JointLimits((-140.0, -145.0, -102.0, -3600.0), (140.0, 145.0, 0.0, 3600.0))
@@ -117,6 +119,8 @@ class Catalog:
     geometry: ScaraGeometry = field(default_factory=ScaraGeometry)
     monitoring_interval: SettingRange = field(default_factory=lambda: SettingRange(0.001, 1.0, 0.015))
     max_command_length: int = DEFAULT_MAX_COMMAND_LENGTH
+    #: Motion-queue capacity (robot profile ``queue.capacity``; CY Table 14 FifoSpace; Table 1 [1000]).
+    queue_capacity: int = DEFAULT_QUEUE_CAPACITY
     periodic_codes: tuple[int, ...] = DEFAULT_PERIODIC_CODES
     product_type: str = "MCS500"
     spec_error: str | None = None
@@ -336,6 +340,13 @@ def _words(text: str) -> list[str]:
     return words
 
 
+def _queue_capacity(robot: object) -> int:
+    data = _attr(robot, "data")
+    queue = data.get("queue") if isinstance(data, Mapping) else None
+    capacity = queue.get("capacity") if isinstance(queue, Mapping) else None
+    return int(capacity) if isinstance(capacity, int | float) and capacity > 0 else DEFAULT_QUEUE_CAPACITY
+
+
 def build_catalog(specs: object) -> Catalog:
     """Reduce a loaded ``SpecSet`` to a :class:`Catalog`."""
     robot = _attr(specs, "robot")
@@ -347,6 +358,7 @@ def build_catalog(specs: object) -> Catalog:
         product = _attr(robot, "product_type")
         if isinstance(product, str) and product:
             catalog.product_type = product
+        catalog.queue_capacity = _queue_capacity(robot)
         monitoring = _attr(robot, "monitoring")
         interval = _attr(monitoring, "interval") if monitoring is not None else None
         if interval is not None:
