@@ -203,6 +203,51 @@ def test_drive_communication_error_cannot_be_reset(control: Wire, stimulus: Stim
     assert control.request("ResetError").code == 1025
 
 
+@pytest.mark.parametrize("code", [3026, 3027, 3037, 3041, 3043, 3044, 3045, 3049])
+def test_resettable_fault_enters_error_mode_until_reset(control: Wire, stimulus: Stimulus, code: int) -> None:
+    activate(control)
+    assert stimulus.send(f"fault {code}") == "ok"
+    control.wait_for(code)
+    assert status(control)[3:5] == (1, 1)
+    assert control.request("MoveJoints(0,0,0,0)").code == 1011
+    assert control.request("ResetError").code == 2005
+    assert control.request("ResumeMotion").code == 2043
+    assert status(control)[3:5] == (0, 0)
+
+
+@pytest.mark.parametrize("code", [3006, 3009, 3046, 3047, 3050])
+def test_non_resettable_fault_needs_a_reboot(emulator: EmulatorThread, stimulus: Stimulus, code: int) -> None:
+    control = Wire(emulator.control_port)
+    control.wait_for(3000)
+    activate(control)
+    assert stimulus.send(f"fault {code}") == "ok"
+    text = control.wait_for(code).body
+    assert text and text.isascii()
+    assert control.request("ResetError").code == 1025
+    assert status(control)[3] == 1
+    assert stimulus.send("reboot") == "ok"
+    assert control.closed_by_peer()
+    control.close()
+    assert stimulus.send("reset") == "ok"
+    again = Wire(emulator.control_port)
+    again.wait_for(3000)
+    activate(again)
+    assert status(again)[3] == 0
+    again.close()
+
+
+@pytest.mark.parametrize("code", [3014, 3042])
+def test_reported_only_fault_leaves_no_error_mode(control: Wire, stimulus: Stimulus, code: int) -> None:
+    activate(control)
+    assert stimulus.send(f"fault {code}") == "ok"
+    control.wait_for(code)
+    assert status(control)[3] == 0
+
+
+def test_unknown_fault_code_is_refused_by_the_stimulus_port(stimulus: Stimulus) -> None:
+    assert stimulus.send("fault 3030").startswith("error:")
+
+
 @pytest.mark.parametrize(("severity", "expected"), [(1, 3028), (4, 3029)])
 def test_torque_limit_follows_its_severity(
     control: Wire, stimulus: Stimulus, severity: int, expected: int

@@ -123,6 +123,44 @@ class MotionAcceptedInError(Robot):
         super().check_preconditions(name, rule, values)
 
 
+class FaultWithoutErrorMode(Robot):
+    """[3041] (imminent-collision error) is sent but the robot does not enter error mode (§3.3.1; X-5)."""
+
+    def stimulus_fault(self, code: int) -> None:
+        if code == 3041:
+            self.reply(code, self.text_for(code))
+            return
+        super().stimulus_fault(code)
+
+
+class WrongCodeForFault(Robot):
+    """An external-tool communication fault is reported as [3044] instead of [3043] (Table 1)."""
+
+    def stimulus_fault(self, code: int) -> None:
+        if code == 3043:
+            self.enter_error_mode(3044, self.text_for(3044))
+            return
+        super().stimulus_fault(code)
+
+
+class BlanksInFaultCode(Robot):
+    """The work-zone fault is framed ``[ 3049][…]``: a blank inside the code brackets (§3.2)."""
+
+    def format_message(self, code: int, body: str) -> bytes:
+        if code == 3049:
+            return f"[ {code}][{body}]".encode("ascii") + b"\0"
+        return super().format_message(code, body)
+
+
+class ResettableFaultNotReset(Robot):
+    """ResetError after the resettable maintenance-check fault [3026] is answered [1025] (§3.3.1)."""
+
+    def cmd_ResetError(self, inv: Invocation) -> None:
+        if self.error and self.error_code == 3026:
+            raise CommandRefused(1025)
+        super().cmd_ResetError(inv)
+
+
 class EstopWithout2004(Robot):
     """The E-Stop deactivates the robot without sending [2004] (§3.3.3)."""
 
@@ -301,6 +339,30 @@ MUTANTS: tuple[Mutant, ...] = (
         {"robot_class": MotionAcceptedInError},
         ("PROTO-ERROR-MODE-REFUSE-1011", "CMD-MoveJoints/in-error"),
         frozenset({"CMD-MoveJoints"}),
+    ),
+    Mutant(
+        "fault-without-error-mode",
+        {"robot_class": FaultWithoutErrorMode},
+        ("CODE-3041",),
+        frozenset({"CODE-3041", "PROTO-ERROR-MODE-ENTER"}),
+    ),
+    Mutant(
+        "wrong-code-for-fault",
+        {"robot_class": WrongCodeForFault},
+        ("CODE-3043",),
+        frozenset({"CODE-3043"}),
+    ),
+    Mutant(
+        "blanks-in-fault-code",
+        {"robot_class": BlanksInFaultCode},
+        ("CODE-3049",),
+        frozenset({"CODE-3049", "PROTO-MESSAGE-FORMAT"}),
+    ),
+    Mutant(
+        "resettable-fault-not-reset",
+        {"robot_class": ResettableFaultNotReset},
+        ("CODE-3026",),
+        frozenset({"PROTO-ERROR-MODE-RESET"}),
     ),
     Mutant("estop-without-2004", {"robot_class": EstopWithout2004}, ("SEQ-ESTOP",), frozenset({"SEQ-ESTOP"})),
     Mutant(
