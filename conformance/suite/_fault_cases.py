@@ -246,7 +246,7 @@ def fault_case(specs: SpecSet, code: CodeSpec) -> Case:
         requirements = [ENTER]
         title = f"[{code.code}] {code.title}: error mode, [1011], ResetError, ResumeMotion"
     elif mode == "not-resettable":
-        requirements = [NOT_RESETTABLE_RULE, "CODE-1025"]
+        requirements = [NOT_RESETTABLE_RULE, "CODE-1025", "ERRATA-I-40"]
         title = f"[{code.code}] {code.title}: error mode that ResetError cannot clear ([1025]), reboot"
     else:
         requirements = []
