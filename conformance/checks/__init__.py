@@ -52,6 +52,7 @@ from conformance.checks._replies import (
 )
 from conformance.checks._requirements import PROTOCOL_RULES, Rule, soften_open
 from conformance.checks._sequences import ExpectedMessage, sequence_step_conformance
+from conformance.checks._settings import setting_value_conforms
 from conformance.checks._status import (
     STATUS_FIELDS,
     status_after_command,
@@ -109,6 +110,7 @@ __all__ = [
     "select_checks",
     "sent_on_documented_port",
     "sequence_step_conformance",
+    "setting_value_conforms",
     "soften_open",
     "split_cycles",
     "status_after_command",

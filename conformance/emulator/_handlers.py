@@ -1238,7 +1238,7 @@ class Robot(RobotCore):
         scale = self.time_scale()
         fraction = min(self.active_number("SetJointVel"), self.active_number("SetJointVelLimit")) / 100.0
         if self.setting_number("SetRecoveryMode"):
-            fraction = min(fraction, RECOVERY_FRACTION)  # recovery mode: "significantly reduced" velocities (RC p. 211)
+            fraction = min(fraction, RECOVERY_FRACTION)  # recovery mode (RC p. 211)
         accel_fraction = self.active_number("SetJointAcc") / 100.0
         speed = tuple(v * fraction * scale for v in self.config.max_joint_speed)
         accel = tuple(a * accel_fraction * scale * scale for a in self.config.max_joint_accel)
@@ -1281,11 +1281,11 @@ class Robot(RobotCore):
         ).duration
 
     def move_duration_too_short(self, item: QueuedCommand, requested: float, fastest: float) -> float:
-        """MC › SetMoveDurationCfg (p. 161): severity 4 is an error [3051]; 0 and 1 move as fast as possible."""
+        """MC › SetMoveDurationCfg (p. 161): severity 4 is an error [3051]; 0 and 1 move at top speed."""
         if int(self.active_number("SetMoveDurationCfg")) == 4:
             text = (
-                f"Move duration too short: {self.format_value(requested, 3)} s is too short. Fastest possible "
-                f"is {self.format_value(fastest, 3)} s. Command: '{item.text}'"
+                f"Move duration too short: {self.format_value(requested, 3)} s is too short. "
+                f"Fastest possible is {self.format_value(fastest, 3)} s. Command: '{item.text}'"
             )
             raise MotionFault(3051, text)
         return fastest

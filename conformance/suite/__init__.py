@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from conformance.suite._behaviour_cases import behaviour_cases
 from conformance.suite._command_cases import command_cases
 from conformance.suite._connection_cases import connection_cases
 from conformance.suite._driver import Driver, Exchange
@@ -34,6 +35,7 @@ def collect_cases(specs: SpecSet) -> list[Case]:
         *monitoring_cases(specs),
         *motion_cases(specs),
         *error_cases(specs),
+        *behaviour_cases(specs),
         *fault_cases(specs),
         *sequence_cases(specs),
         *open_cases(specs),

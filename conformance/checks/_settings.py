@@ -1,0 +1,62 @@
+"""Checks on setting values read back (§3.1.5 Default values: boot, deactivation, persistent)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from conformance.checks._findings import Deviation, Finding
+from conformance.checks._registry import check
+from conformance.protocol import parse_float
+from conformance.transcript import TranscriptEntry
+
+
+def _same(expected: str, read: str, tolerance: float) -> bool:
+    a, b = parse_float(expected), parse_float(read)
+    if a is not None and b is not None:
+        return abs(a - b) <= tolerance + 1e-9 * max(abs(a), abs(b))
+    return expected.strip() == read.strip()
+
+
+@check
+def setting_value_conforms(
+    requirement: str,
+    section: str,
+    setting: str,
+    expected: Sequence[str],
+    read: Sequence[str] | None,
+    why: str,
+    tolerance: float = 1e-6,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """A setting read back has the value the spec gives for that moment (its default, or the value kept).
+
+    §3.1.5: defaults are initialised at every boot, motion-command defaults also at every deactivation,
+    and persistent parameters keep the value last set across deactivation, reboot and power-off. Numbers
+    are compared within ``tolerance``, anything else as text; only the first ``len(expected)`` values read
+    count (a reply may carry more fields, e.g. a timestamp first is already stripped by the caller).
+    """
+    wanted = [str(value) for value in expected]
+    if read is None:
+        return [
+            Deviation(
+                requirement,
+                section,
+                f"{setting} reads {wanted} {why}",
+                "no readable reply",
+                f"{setting} could not be read back {why}",
+                tuple(transcript),
+            )
+        ]
+    got = [str(value) for value in read]
+    if len(got) >= len(wanted) and all(_same(w, g, tolerance) for w, g in zip(wanted, got, strict=False)):
+        return []
+    return [
+        Deviation(
+            requirement,
+            section,
+            f"{setting} reads {wanted} {why}",
+            f"{got}",
+            f"{setting} is not {wanted} {why}",
+            tuple(transcript),
+        )
+    ]
