@@ -22,6 +22,7 @@ from conformance.emulator._catalog import CommandRule
 from conformance.emulator._robot import Value
 from conformance.emulator._server import ControlConnection
 from conformance.protocol import Command
+from mutants.behaviour_mutants import BEHAVIOUR_MUTANTS
 
 
 # ------------------------------------------------------------------------------------------ replies
@@ -424,3 +425,4 @@ MUTANTS: tuple[Mutant, ...] = (
         frozenset({"PROTO-BANNER"}),
     ),
 )
+MUTANTS += tuple(Mutant(*entry) for entry in BEHAVIOUR_MUTANTS)
