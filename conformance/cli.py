@@ -70,7 +70,7 @@ def build_parser() -> argparse.ArgumentParser:
         type=_percent,
         default=None,
         metavar="PERCENT",
-        help="joint velocity of suite motion, % (default 10 on a real target, 100 on the bundled emulator)",
+        help="joint velocity of suite motion, %% (default 10 on a real target, 100 on the bundled emulator)",
     )
     run.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
 
