@@ -53,3 +53,13 @@ def test_version_prints_the_package_version() -> None:
     result = run_cli("--version")
     assert result.returncode == 0
     assert result.stdout.strip() == f"meca-conformance {__version__}"
+
+
+@pytest.mark.parametrize(
+    "args",
+    [("--help",), ("run", "--help"), ("emulate", "--help"), ("spec", "--help"), ("spec", "lint", "--help")],
+)
+def test_every_help_text_prints_and_exits_0(args: tuple[str, ...]) -> None:
+    result = run_cli(*args)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.startswith("usage:")
