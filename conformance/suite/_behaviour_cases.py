@@ -576,7 +576,8 @@ def behaviour_cases(specs: SpecSet) -> list[Case]:
             "Motion settings return to their defaults after DeactivateRobot",
             defaults_on_deactivation,
             ["ERRATA-I-21", "CMD-SetJointVel", "CMD-SetCartLinVel", "CMD-SetBlending", "CMD-SetTrf"],
-            needs=["deactivation"],
+            # The settings are motion commands (queued): the motion guard would refuse them.
+            needs=["deactivation", "motion"],
         ),
         _case(
             specs,
