@@ -26,7 +26,7 @@ from conformance.checks import (
 )
 from conformance.engine import SuiteError
 from conformance.suite._arguments import number_text
-from conformance.suite._cases import make_case
+from conformance.suite._cases import make_case, rule
 from conformance.suite._driver import ACTIVATION_WAIT_S, Driver
 from conformance.suite._errors import stimulate
 from conformance.suite._motion_plan import MotionPlanner
@@ -70,11 +70,6 @@ RECOVERY_REQUEST = "100"
 FLOOD_PROFILES = frozenset({"standard", "thorough"})
 
 
-def _rule(specs: SpecSet, rule_id: str) -> tuple[str, str]:
-    requirement = specs.requirements.get(rule_id)
-    return rule_id, requirement.section if requirement is not None else ""
-
-
 def _default(specs: SpecSet, command: CommandSpec) -> list[str] | None:
     """The default of a setter: the robot profile's, else commands.yaml's ``default`` (None: not stated)."""
     key = PROFILE_SETTINGS.get(command.name)
@@ -102,7 +97,7 @@ def _expect(
     expected: Sequence[ExpectedMessage],
     any_order: bool = True,
 ) -> None:
-    _, section = _rule(driver.specs, requirement)
+    _, section = rule(driver.specs, requirement)
     driver.judge(
         sequence_step_conformance, expected, messages_of(received), any_order, requirement, section, step
     )
@@ -142,7 +137,7 @@ def _case(
 def defaults_on_deactivation(ctx: CaseContext) -> None:
     driver = Driver(ctx)
     specs = driver.specs
-    requirement, section = _rule(specs, "PROTO-DEFAULTS-DEACTIVATION")
+    requirement, section = rule(specs, "PROTO-DEFAULTS-DEACTIVATION")
     driver.known_state(activated=True)
     changed = [(specs.commands[name], args) for name, args in DEACTIVATION_SETTINGS if name in specs.commands]
     before = {command.name: driver.read_setting(command) for command, _ in changed}
@@ -188,8 +183,8 @@ def persistent_across_reboot(ctx: CaseContext) -> None:
     specs = driver.specs
     if not ctx.target.emulated and ctx.target.stimulus_port is None:
         ctx.skip("RebootRobot restarts the robot: only on an emulator (a run with --stimulus-port)")
-    persistent, persistent_section = _rule(specs, "PROTO-PERSISTENT")
-    boot, boot_section = _rule(specs, "PROTO-DEFAULTS-BOOT")
+    persistent, persistent_section = rule(specs, "PROTO-PERSISTENT")
+    boot, boot_section = rule(specs, "PROTO-DEFAULTS-BOOT")
     reboot = specs.commands["RebootRobot"]
     name_setter = specs.commands["SetRobotName"]
     driver.known_state(activated=False)
@@ -346,7 +341,7 @@ def queue_full(driver: Driver, planner: MotionPlanner) -> None:
     if not ctx.target.emulated and str(ctx.options.profile) not in FLOOD_PROFILES:
         ctx.skip("flooding the motion queue takes long on a robot: standard and thorough profiles only")
     requirement = "PROTO-QUEUE-FULL"
-    code_1000, code_section = _rule(driver.specs, "CODE-1000")
+    code_1000, code_section = rule(driver.specs, "CODE-1000")
     queue = driver.specs.robot.data.get("queue")
     capacity = int(queue.get("capacity", 13000)) if hasattr(queue, "get") else 13000
     driver.await_reply("PauseMotion()", {2042}, 5.0)

@@ -12,6 +12,17 @@ if TYPE_CHECKING:
     from conformance.spec import SpecSet
 
 
+def section_of(specs: SpecSet, requirement_id: str) -> str:
+    """The manual section of ``requirement_id`` ("" when the spec does not list it)."""
+    requirement = specs.requirements.get(requirement_id)
+    return requirement.section if requirement is not None else ""
+
+
+def rule(specs: SpecSet, requirement_id: str) -> tuple[str, str]:
+    """``requirement_id`` and its section: the first two fields of every finding a case reports."""
+    return requirement_id, section_of(specs, requirement_id)
+
+
 def make_case(
     specs: SpecSet,
     case_id: str,
@@ -30,8 +41,7 @@ def make_case(
     listed = [main, *requirements]
     known = [req for req in dict.fromkeys(listed) if req in specs.requirements]
     if section is None:
-        requirement = specs.requirements.get(main)
-        section = requirement.section if requirement is not None else ""
+        section = section_of(specs, main)
     return Case(
         id=case_id,
         title=title,

@@ -18,7 +18,7 @@ from conformance.checks import (
     syntax_error_rejected,
     unknown_command_rejected,
 )
-from conformance.suite._cases import make_case
+from conformance.suite._cases import make_case, rule
 from conformance.suite._driver import Driver
 from conformance.transport import ControlChannel, DeadlineExceeded, LinkError, MonitoringChannel
 
@@ -32,11 +32,6 @@ FIRST_MESSAGE_WAIT_S = 3.0
 UNKNOWN_COMMAND = "MecaConformanceNoSuchCommand()"
 #: §3.1.3 / Table 1 [1002]: a parenthesis omitted (GetJointLimits runs in any state, changes nothing).
 SYNTAX_ERROR = "GetJointLimits(1"
-
-
-def _rule(specs: SpecSet, rule_id: str) -> tuple[str, str]:
-    requirement = specs.requirements.get(rule_id)
-    return rule_id, requirement.section if requirement is not None else ""
 
 
 def _raw_control(driver: Driver) -> ControlChannel:
@@ -60,7 +55,7 @@ def _received_bytes(driver: Driver, mark: int, channel: str, port: int) -> bytes
 
 
 def banner_control_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "PROTO-BANNER")
+    requirement, section = rule(specs, "PROTO-BANNER")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -109,12 +104,12 @@ def _banner_text_note(driver: Driver, first: RobotMessage | None) -> None:
     if first is None or first.code != 3000 or pattern is None:
         return
     if not driver.specs.robot.banner_matches(first.body):
-        requirement, section = _rule(driver.specs, "PROTO-BANNER-TEXT")
+        requirement, section = rule(driver.specs, "PROTO-BANNER-TEXT")
         driver.report(Note(requirement, section, str(first), f"banner text does not match {pattern!r}"))
 
 
 def banner_monitoring_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "PROTO-BANNER")
+    requirement, section = rule(specs, "PROTO-BANNER")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -146,8 +141,8 @@ def banner_monitoring_case(specs: SpecSet) -> Case:
 
 
 def second_control_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "PROTO-CONTROL-SECOND-REFUSED")
-    single, single_section = _rule(specs, "PROTO-CONTROL-SINGLE")
+    requirement, section = rule(specs, "PROTO-CONTROL-SECOND-REFUSED")
+    single, single_section = rule(specs, "PROTO-CONTROL-SINGLE")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -195,7 +190,7 @@ def second_control_case(specs: SpecSet) -> Case:
 
 
 def multiple_monitoring_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "PROTO-MONITOR-MULTIPLE")
+    requirement, section = rule(specs, "PROTO-MONITOR-MULTIPLE")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -238,7 +233,7 @@ def _reference_pair(
     requirements: list[str] | None = None,
 ) -> Case:
     """Canonical command vs its variants (text, label, terminator): the replies must be equivalent."""
-    rule, section = _rule(specs, case_id.split("/", 1)[0])
+    requirement, section = rule(specs, case_id.split("/", 1)[0])
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -249,7 +244,7 @@ def _reference_pair(
             label = f"{variant!r} terminated by {terminator!r}"
             driver.judge(
                 equivalent_reply,
-                rule,
+                requirement,
                 section,
                 label,
                 reference.message,
@@ -261,8 +256,8 @@ def _reference_pair(
 
 
 def unknown_command_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "PROTO-UNKNOWN-COMMAND")
-    on_receipt, receipt_section = _rule(specs, "PROTO-ERROR-MODE-REJECTED-ON-RECEIPT-NO-ERROR")
+    requirement, section = rule(specs, "PROTO-UNKNOWN-COMMAND")
+    on_receipt, receipt_section = rule(specs, "PROTO-ERROR-MODE-REJECTED-ON-RECEIPT-NO-ERROR")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -296,7 +291,7 @@ def unknown_command_case(specs: SpecSet) -> Case:
 
 
 def syntax_error_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "PROTO-SYNTAX-ERROR")
+    requirement, section = rule(specs, "PROTO-SYNTAX-ERROR")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -324,8 +319,8 @@ def overlong_case(specs: SpecSet) -> Case:
         driver.known_state(activated=None)
         # The limit is the emulator's own choice (protocol.yaml framing); against other endpoints the
         # result is informational (PROTO-MAX-LENGTH is open, ERRATA-X-1).
-        rule = "CODE-3003" if ctx.target.emulated else "PROTO-MAX-LENGTH"
-        requirement, section = _rule(specs, rule)
+        judged = "CODE-3003" if ctx.target.emulated else "PROTO-MAX-LENGTH"
+        requirement, section = rule(specs, judged)
         text = "X" * (limit + 64)
         exchange = driver.exchange(text)
         driver.judge(
@@ -355,7 +350,7 @@ def overlong_case(specs: SpecSet) -> Case:
 
 
 def empty_frame_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "PROTO-EMPTY-FRAME")
+    requirement, section = rule(specs, "PROTO-EMPTY-FRAME")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -383,7 +378,7 @@ def empty_frame_case(specs: SpecSet) -> Case:
 
 
 def command_case_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "PROTO-COMMAND-CASE")
+    requirement, section = rule(specs, "PROTO-COMMAND-CASE")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -405,7 +400,7 @@ def command_case_case(specs: SpecSet) -> Case:
 
 def argument_blanks_case(specs: SpecSet) -> Case:
     """§3.1.3 / MC introduction: arguments "separated by commas and spaces (optional)"."""
-    requirement, section = _rule(specs, "PROTO-COMMAND-SYNTAX")
+    requirement, section = rule(specs, "PROTO-COMMAND-SYNTAX")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)

@@ -15,7 +15,7 @@ from conformance.checks import (
     values_of,
 )
 from conformance.suite._arguments import number_text
-from conformance.suite._cases import make_case
+from conformance.suite._cases import make_case, rule
 from conformance.suite._driver import Driver
 from conformance.suite._errors import MOTION_ERROR, enter_error_mode, leave_error_mode, stimulate
 from conformance.suite._motion_plan import MOTION_WAIT_S, MotionPlanner, next_checkpoint
@@ -24,11 +24,6 @@ from conformance.transport import DeadlineExceeded
 if TYPE_CHECKING:
     from conformance.engine import Case, CaseContext
     from conformance.spec import SpecSet
-
-
-def _rule(specs: SpecSet, rule_id: str) -> tuple[str, str]:
-    requirement = specs.requirements.get(rule_id)
-    return rule_id, requirement.section if requirement is not None else ""
 
 
 def _error_case(
@@ -70,7 +65,7 @@ def fault_enters(driver: Driver) -> None:
     except DeadlineExceeded:
         seen = False
     driver.judge(error_mode_entered, code, driver.status_message(), seen)
-    requirement, section = _rule(driver.specs, "PROTO-ERROR-MODE-ENTER")
+    requirement, section = rule(driver.specs, "PROTO-ERROR-MODE-ENTER")
     status = driver.status_message()
     driver.judge(status_after_command, status, {"es": 1, "pm": 1}, requirement, section, f"[{MOTION_ERROR}]")
 
@@ -155,7 +150,7 @@ def data_requests(driver: Driver) -> None:
 
 
 def queue_cleared(driver: Driver) -> None:
-    requirement, section = _rule(driver.specs, "PROTO-ERROR-MODE-CLEARS-QUEUE")
+    requirement, section = rule(driver.specs, "PROTO-ERROR-MODE-CLEARS-QUEUE")
     planner = MotionPlanner(driver)
     start = planner.joints()
     driver.await_reply("PauseMotion()", {2042}, 5.0)
@@ -199,8 +194,8 @@ def queue_cleared(driver: Driver) -> None:
 
 
 def reset_and_resume(driver: Driver) -> None:
-    reset, reset_section = _rule(driver.specs, "PROTO-ERROR-MODE-RESET")
-    resume, resume_section = _rule(driver.specs, "PROTO-ERROR-MODE-RESUME-NEEDED")
+    reset, reset_section = rule(driver.specs, "PROTO-ERROR-MODE-RESET")
+    resume, resume_section = rule(driver.specs, "PROTO-ERROR-MODE-RESUME-NEEDED")
     enter_error_mode(driver)
     reply = driver.await_reply("ResetError()", {2005, 2006}, 5.0)
     if reply.code != 2005:
@@ -239,7 +234,7 @@ def reset_and_resume(driver: Driver) -> None:
 
 
 def none_while_deactivated(driver: Driver) -> None:
-    requirement, section = _rule(driver.specs, "PROTO-ERROR-MODE-NOT-WHEN-DEACTIVATED")
+    requirement, section = rule(driver.specs, "PROTO-ERROR-MODE-NOT-WHEN-DEACTIVATED")
     stimulate(driver, f"fault {MOTION_ERROR}")
     driver.judge(
         status_after_command,

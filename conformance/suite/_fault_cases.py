@@ -31,7 +31,7 @@ from conformance.checks import (
 )
 from conformance.engine import SuiteError
 from conformance.suite._arguments import number_text
-from conformance.suite._cases import make_case
+from conformance.suite._cases import make_case, section_of
 from conformance.suite._driver import ACTIVATION_WAIT_S, REPLY_WAIT_S, Driver, documented_reply_codes
 from conformance.suite._errors import stimulate
 from conformance.suite._motion_plan import MotionPlanner
@@ -68,11 +68,6 @@ ENTER = "PROTO-ERROR-MODE-ENTER"
 RESET = "PROTO-ERROR-MODE-RESET"
 RESUME = "PROTO-ERROR-MODE-RESUME-NEEDED"
 NOT_RESETTABLE_RULE = "PROTO-ERROR-MODE-NOT-RESETTABLE"
-
-
-def _section(specs: SpecSet, rule_id: str) -> str:
-    requirement = specs.requirements.get(rule_id)
-    return requirement.section if requirement is not None else ""
 
 
 def _judge_fault_messages(driver: Driver, window: list[ReceivedMessage]) -> None:
@@ -120,21 +115,26 @@ def _reset_and_resume(driver: Driver, code: CodeSpec) -> None:
         driver.report(
             Deviation(
                 RESET,
-                _section(specs, RESET),
+                section_of(specs, RESET),
                 "[2005][The error was reset.]",
                 str(reply.message) if reply.message is not None else "no reply",
                 f"ResetError after the resettable fault [{code.code}] did not reset it",
             )
         )
     driver.judge(
-        status_after_command, driver.status_message(), {"es": 0}, RESET, _section(specs, RESET), "ResetError"
+        status_after_command,
+        driver.status_message(),
+        {"es": 0},
+        RESET,
+        section_of(specs, RESET),
+        "ResetError",
     )
     resumed = driver.await_reply("ResumeMotion()", {2043}, REPLY_WAIT_S)
     if resumed.code != 2043:
         driver.report(
             Deviation(
                 RESUME,
-                _section(specs, RESUME),
+                section_of(specs, RESUME),
                 "[2043][Motion resumed.]",
                 str(resumed.message) if resumed.message is not None else "no reply",
                 f"ResumeMotion after resetting [{code.code}] did not resume",
@@ -145,7 +145,7 @@ def _reset_and_resume(driver: Driver, code: CodeSpec) -> None:
         driver.status_message(),
         {"es": 0, "pm": 0},
         RESUME,
-        _section(specs, RESUME),
+        section_of(specs, RESUME),
         "ResumeMotion",
     )
     driver.exercise("CODE-2005", "CODE-2043")
@@ -154,7 +154,7 @@ def _reset_and_resume(driver: Driver, code: CodeSpec) -> None:
 def _reset_refused(driver: Driver, code: CodeSpec) -> None:
     """ResetError answers [1025] and es stays 1 (open rule: anything else is a note)."""
     specs = driver.specs
-    section = _section(specs, NOT_RESETTABLE_RULE)
+    section = section_of(specs, NOT_RESETTABLE_RULE)
     reply = driver.await_reply("ResetError()", {2005, 2006, NOT_RESETTABLE}, REPLY_WAIT_S)
     observed = str(reply.message) if reply.message is not None else "no reply"
     if reply.code == NOT_RESETTABLE:
@@ -230,7 +230,7 @@ def fault_case(specs: SpecSet, code: CodeSpec) -> Case:
                     status,
                     {"es": 1, "pm": 1},
                     ENTER,
-                    _section(specs, ENTER),
+                    section_of(specs, ENTER),
                     f"[{code.code}]",
                 )
                 if driver.status().get("es") == 1:

@@ -24,7 +24,7 @@ from conformance.checks import (
     timestamps_monotonic,
     values_of,
 )
-from conformance.suite._cases import make_case
+from conformance.suite._cases import make_case, rule
 from conformance.suite._driver import Driver, documented_reply_codes
 from conformance.transport import DeadlineExceeded, MonitoringChannel, ReceivedMessage
 
@@ -40,11 +40,6 @@ CYCLES = 8
 PERIOD_CYCLES = 25
 #: The interval the suite sets to measure SetMonitoringInterval (inside 0.001–1 s, RC p. 207).
 TEST_INTERVAL_S = 0.03
-
-
-def _rule(specs: SpecSet, rule_id: str) -> tuple[str, str]:
-    requirement = specs.requirements.get(rule_id)
-    return rule_id, requirement.section if requirement is not None else ""
 
 
 def collect_cycles(
@@ -106,7 +101,7 @@ def _judge_stream(driver: Driver, received: Sequence[ReceivedMessage]) -> None:
 
 
 def state_on_connect_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "MON-STATE-ON-CONNECT")
+    requirement, section = rule(specs, "MON-STATE-ON-CONNECT")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -136,7 +131,7 @@ def state_on_connect_case(specs: SpecSet) -> Case:
 
 
 def default_set_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "MON-DEFAULT-PERIODIC")
+    requirement, section = rule(specs, "MON-DEFAULT-PERIODIC")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -174,7 +169,7 @@ def default_set_case(specs: SpecSet) -> Case:
 
 
 def interval_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "MON-INTERVAL")
+    requirement, section = rule(specs, "MON-INTERVAL")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -216,7 +211,7 @@ def interval_case(specs: SpecSet) -> Case:
 
 
 def replace_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "MON-REALTIME-REPLACE")
+    requirement, section = rule(specs, "MON-REALTIME-REPLACE")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -255,7 +250,7 @@ def replace_case(specs: SpecSet) -> Case:
 
 
 def all_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "MON-REALTIME-ALL")
+    requirement, section = rule(specs, "MON-REALTIME-ALL")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -312,7 +307,7 @@ def _with_all_enabled(
 
 
 def end_of_cycle_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "MON-END-OF-CYCLE")
+    requirement, section = rule(specs, "MON-END-OF-CYCLE")
 
     def judge(driver: Driver, messages: list[RobotMessage]) -> None:
         driver.judge(end_of_cycle_last, messages, specs.codes, requirement, section)
@@ -321,7 +316,7 @@ def end_of_cycle_case(specs: SpecSet) -> Case:
 
 
 def timestamps_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "MON-TIMESTAMP-MONOTONIC")
+    requirement, section = rule(specs, "MON-TIMESTAMP-MONOTONIC")
 
     def judge(driver: Driver, messages: list[RobotMessage]) -> None:
         driver.judge(timestamps_monotonic, messages, specs.codes, requirement, section)
@@ -340,7 +335,7 @@ def _status_announcer(activation: int) -> Callable[[list[ReceivedMessage]], bool
 
 
 def state_change_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "MON-STATE-ON-CHANGE")
+    requirement, section = rule(specs, "MON-STATE-ON-CHANGE")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -379,7 +374,7 @@ def state_change_case(specs: SpecSet) -> Case:
 
 
 def events_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "MON-EVENTS")
+    requirement, section = rule(specs, "MON-EVENTS")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -415,7 +410,7 @@ def events_case(specs: SpecSet) -> Case:
 
 
 def control_copy_case(specs: SpecSet) -> Case:
-    requirement, section = _rule(specs, "PROTO-CTRL-PORT-MONITORING")
+    requirement, section = rule(specs, "PROTO-CTRL-PORT-MONITORING")
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)

@@ -23,7 +23,7 @@ from conformance.checks import (
     values_of,
 )
 from conformance.suite._arguments import number_text
-from conformance.suite._cases import make_case
+from conformance.suite._cases import make_case, rule
 from conformance.suite._driver import ASYNCHRONOUS_CODES, Driver
 from conformance.suite._motion_plan import MOTION_WAIT_S, MotionPlanner, next_checkpoint
 from conformance.transport import DeadlineExceeded
@@ -36,11 +36,6 @@ if TYPE_CHECKING:
 TARGET_TOLERANCE = 0.001
 #: Measured positions (encoders) settle within this tolerance once the robot stands still.
 MEASURED_TOLERANCE = 0.1
-
-
-def _rule(specs: SpecSet, rule_id: str) -> tuple[str, str]:
-    requirement = specs.requirements.get(rule_id)
-    return rule_id, requirement.section if requirement is not None else ""
 
 
 def _motion_case(
@@ -134,7 +129,7 @@ def checkpoints_in_order(driver: Driver, planner: MotionPlanner) -> None:
     window = driver.control.barrier(timeout=driver.wait_s(), since=mark)
     driver.judge(checkpoint_reported, numbers, messages_of(window), False)
     # MC › SetCheckpoint says [3030] goes to both ports; Table 3 does not list it (ERRATA-I-23).
-    requirement, section = _rule(driver.specs, "MON-CHECKPOINT-3030")
+    requirement, section = rule(driver.specs, "MON-CHECKPOINT-3030")
     on_monitor = [m for m in monitor.since(monitor_mark) if m.code == 3030]
     driver.report(
         Note(requirement, section, f"{len(on_monitor)} [3030] on the monitoring port", "recorded (I-23)")
@@ -242,7 +237,7 @@ def queued_setting_waits(driver: Driver, planner: MotionPlanner) -> None:
     GetRtTrf and GetTrf report the most recently received TRF (DR chapter introduction), so the proof is
     the TCP pose (GetRtTargetCartPos, computed with the TRF in effect): a TRF 5 mm along z moves it 5 mm.
     """
-    requirement, section = _rule(driver.specs, "PROTO-QUEUED")
+    requirement, section = rule(driver.specs, "PROTO-QUEUED")
     trf = _frame(driver, "GetTrf()", 2014)
     if trf is None:
         driver.ctx.skip("GetTrf gave no TRF to restore")
@@ -291,7 +286,7 @@ def queued_setting_waits(driver: Driver, planner: MotionPlanner) -> None:
 
 
 def instantaneous_setting_immediate(driver: Driver, planner: MotionPlanner) -> None:
-    requirement, section = _rule(driver.specs, "PROTO-INSTANTANEOUS")
+    requirement, section = rule(driver.specs, "PROTO-INSTANTANEOUS")
     reply = driver.exchange("GetTimeScaling()").message
     previous = values_of(reply)[0] if reply is not None and reply.code == 2015 and reply.body else "100"
     wanted = "50" if float(previous) != 50 else "60"
@@ -319,7 +314,7 @@ def instantaneous_setting_immediate(driver: Driver, planner: MotionPlanner) -> N
 
 
 def no_success_reply(driver: Driver, planner: MotionPlanner) -> None:
-    requirement, section = _rule(driver.specs, "PROTO-MOTION-NO-SUCCESS-REPLY")
+    requirement, section = rule(driver.specs, "PROTO-MOTION-NO-SUCCESS-REPLY")
     exchange = driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joints()) + ")")
     replies = [m for m in exchange.messages if m.code is not None and m.code not in ASYNCHRONOUS_CODES]
     if replies:
