@@ -252,6 +252,15 @@ class SecondControlClosedWithout3001(Emulator):
         connection.close()
 
 
+class FirstControlDroppedOnSecond(Emulator):
+    """A second control connection gets [3001] but the first one is closed too (§3.1.1: it keeps control)."""
+
+    def refuse_control_connection(self, connection: ControlConnection) -> None:
+        super().refuse_control_connection(connection)
+        if self.control is not None:
+            self.control.close()
+
+
 class BannerMissing(Emulator):
     """No [3000] banner on a new control connection (Table 2)."""
 
@@ -417,6 +426,12 @@ MUTANTS: tuple[Mutant, ...] = (
         {"emulator_class": SecondControlClosedWithout3001},
         ("PROTO-CONTROL-SECOND-REFUSED",),
         frozenset({"PROTO-CONTROL-SECOND-REFUSED"}),
+    ),
+    Mutant(
+        "first-control-dropped-on-second",
+        {"emulator_class": FirstControlDroppedOnSecond},
+        ("PROTO-CONTROL-SECOND-REFUSED",),
+        frozenset({"PROTO-CONTROL-SINGLE"}),
     ),
     Mutant(
         "banner-missing",
