@@ -29,7 +29,7 @@ from conformance.suite._arguments import number_text
 from conformance.suite._cases import make_case, rule
 from conformance.suite._driver import ACTIVATION_WAIT_S, Driver
 from conformance.suite._errors import stimulate
-from conformance.suite._motion_plan import MotionPlanner
+from conformance.suite._motion_plan import MotionPlanner, run_with_planner
 from conformance.transport import DeadlineExceeded, LinkError, ReceivedMessage
 
 if TYPE_CHECKING:
@@ -247,23 +247,6 @@ def persistent_across_reboot(ctx: CaseContext) -> None:
 
 
 # ---------------------------------------------------------------------------------- motion errors
-def _motion(body: Callable[[Driver, MotionPlanner], None]) -> Callable[[CaseContext], None]:
-    def run(ctx: CaseContext) -> None:
-        driver = Driver(ctx)
-        driver.known_state(activated=True)
-        planner = MotionPlanner(driver)
-        previous = planner.conservative_velocity()
-        try:
-            body(driver, planner)
-        finally:
-            driver.known_state(activated=True)
-            planner.return_home()
-            if previous is not None:
-                driver.exchange(f"SetJointVel({previous})")
-
-    return run
-
-
 def _judge_motion_error(driver: Driver, code: int, mark: int, alternates: tuple[int, ...] = ()) -> None:
     codes = {code, *alternates}
     seen = _wait(driver, codes, mark)
@@ -562,6 +545,26 @@ def variable_errors(ctx: CaseContext) -> None:
                 driver.exchange(f"DeleteVariable({name})")
 
 
+def _motion_error_case(
+    specs: SpecSet,
+    case_id: str,
+    title: str,
+    body: Callable[[Driver, MotionPlanner], None],
+    requirements: Sequence[str],
+) -> Case:
+    """A planned move the robot must block with an error (and error mode), run by the planner."""
+    return _case(
+        specs,
+        case_id,
+        title,
+        run_with_planner(body),
+        requirements,
+        markers=["motion", "error-mode"],
+        needs=["motion"],
+        budget_s=60.0,
+    )
+
+
 def behaviour_cases(specs: SpecSet) -> list[Case]:
     motion = ("motion",)
     return [
@@ -583,51 +586,39 @@ def behaviour_cases(specs: SpecSet) -> list[Case]:
             needs=["deactivation"],
             budget_s=60.0,
         ),
-        _case(
+        _motion_error_case(
             specs,
             "CODE-1016",
             "MovePose to a pose out of reach gets [1016] and error mode",
-            _motion(unreachable_pose),
+            unreachable_pose,
             ["CMD-MovePose"],
-            markers=["motion", "error-mode"],
-            needs=motion,
-            budget_s=60.0,
         ),
-        _case(
+        _motion_error_case(
             specs,
             "CODE-1033",
             "MoveLin with a desired elbow opposite to the current one gets [1033] and error mode",
-            _motion(start_conf_mismatch),
+            start_conf_mismatch,
             ["CMD-SetConf", "CMD-MoveLin"],
-            markers=["motion", "error-mode"],
-            needs=motion,
-            budget_s=60.0,
         ),
-        _case(
+        _motion_error_case(
             specs,
             "CODE-1010",
             "A linear move needing a 180 degree reorientation is blocked ([1010] or [1012])",
-            _motion(reorientation_180),
+            reorientation_180,
             ["CODE-1012", "ERRATA-I-39", "CMD-MoveLin"],
-            markers=["motion", "error-mode"],
-            needs=motion,
-            budget_s=60.0,
         ),
-        _case(
+        _motion_error_case(
             specs,
             "CODE-3051",
             "A time-based move shorter than possible gets [3051] with SetMoveDurationCfg(4)",
-            _motion(move_duration_too_short),
+            move_duration_too_short,
             ["CMD-SetMoveDurationCfg", "CMD-SetMoveDuration", "CMD-SetMoveMode"],
-            markers=["motion", "error-mode"],
-            needs=motion,
-            budget_s=60.0,
         ),
         _case(
             specs,
             "PROTO-QUEUE-FULL",
             "A queued command beyond the queue capacity gets [1000]",
-            _motion(queue_full),
+            run_with_planner(queue_full),
             ["CODE-1000"],
             markers=["motion"],
             needs=motion,

@@ -25,11 +25,11 @@ from conformance.checks import (
 from conformance.suite._arguments import number_text
 from conformance.suite._cases import make_case, rule
 from conformance.suite._driver import ASYNCHRONOUS_CODES, Driver
-from conformance.suite._motion_plan import MOTION_WAIT_S, MotionPlanner, next_checkpoint
+from conformance.suite._motion_plan import MOTION_WAIT_S, MotionPlanner, next_checkpoint, run_with_planner
 from conformance.transport import DeadlineExceeded
 
 if TYPE_CHECKING:
-    from conformance.engine import Case, CaseContext
+    from conformance.engine import Case
     from conformance.spec import SpecSet
 
 #: Target positions are planner values: exact to the printed decimals (6) within this tolerance.
@@ -45,24 +45,11 @@ def _motion_case(
     body: Callable[[Driver, MotionPlanner], None],
     requirements: list[str] | None = None,
 ) -> Case:
-    def run(ctx: CaseContext) -> None:
-        driver = Driver(ctx)
-        driver.known_state(activated=True)
-        planner = MotionPlanner(driver)
-        previous = planner.conservative_velocity()
-        try:
-            body(driver, planner)
-        finally:
-            driver.known_state(activated=True)
-            planner.return_home()
-            if previous is not None:
-                driver.exchange(f"SetJointVel({previous})")
-
     return make_case(
         specs,
         case_id,
         title,
-        run,
+        run_with_planner(body),
         requirements=requirements or [],
         markers=["motion"],
         needs=["motion"],

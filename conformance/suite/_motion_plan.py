@@ -9,15 +9,18 @@ velocity-mode commands use 1 °/s or 1 mm/s for the velocity timeout only. Compl
 from __future__ import annotations
 
 import itertools
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from conformance.checks import floats_of, values_of
 from conformance.engine import SuiteError
 from conformance.suite._arguments import number_text
+from conformance.suite._driver import Driver
 
 if TYPE_CHECKING:
+    from conformance.engine import CaseContext
     from conformance.spec import CommandSpec
-    from conformance.suite._driver import Driver, Exchange
+    from conformance.suite._driver import Exchange
 
 JOINT_NAMES = ("theta1", "theta2", "d3", "theta4")
 #: How far a test move goes (degrees for joints 1, 2, 4; millimetres for joint 3 and Cartesian moves).
@@ -181,3 +184,23 @@ class MotionPlanner:
         self.driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in self.home) + ")")
         self.checkpoint()
         self.moved = False
+
+
+def run_with_planner(body: Callable[[Driver, MotionPlanner], None]) -> Callable[[CaseContext], None]:
+    """A case function that runs ``body`` activated at a conservative velocity, then (whatever happened)
+    brings the robot back to a known state, to where it started and to the velocity it had."""
+
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        driver.known_state(activated=True)
+        planner = MotionPlanner(driver)
+        previous = planner.conservative_velocity()
+        try:
+            body(driver, planner)
+        finally:
+            driver.known_state(activated=True)
+            planner.return_home()
+            if previous is not None:
+                driver.exchange(f"SetJointVel({previous})")
+
+    return run
