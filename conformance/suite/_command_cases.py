@@ -150,9 +150,17 @@ def _prepare(driver: Driver, command: CommandSpec, state: bool | None) -> None:
         driver.exchange(text)
 
 
-def _undo(driver: Driver, command: CommandSpec, exchange: Exchange | None) -> None:
-    for text in (*UNDO.get(command.name, ()), *CLEANUP.get(command.name, ())):
+def _cleanup(driver: Driver, command: CommandSpec) -> None:
+    """Remove what SETUP made for ``command`` (sent whether or not the command was accepted)."""
+    for text in CLEANUP.get(command.name, ()):
         driver.exchange(text)
+
+
+def _undo(driver: Driver, command: CommandSpec) -> None:
+    """Undo what an accepted ``command`` did, then remove what SETUP made for it."""
+    for text in UNDO.get(command.name, ()):
+        driver.exchange(text)
+    _cleanup(driver, command)
 
 
 def _expected_status(driver: Driver, command: CommandSpec, args: Sequence[str]) -> dict[str, int | None]:
@@ -292,7 +300,6 @@ def accepted_case(specs: SpecSet, command: CommandSpec) -> Case:
         args = planner.moving_args(command) if planner is not None else _arguments(specs, command)
         before = None if command.name in NOT_RESTORED else driver.read_setting(command, args)
         text = invocation(command.name, args)
-        exchange: Exchange | None = None
         try:
             exchange = driver.exchange(text, timeout=15.0 if command.name in STATE_BEFORE else 5.0)
             success = _judge_reply(driver, command, exchange, args)
@@ -313,7 +320,7 @@ def accepted_case(specs: SpecSet, command: CommandSpec) -> Case:
                 read = _read_back(driver, command, args)
                 driver.report(*_readback_findings(command, args, read))
         finally:
-            _undo(driver, command, exchange)
+            _undo(driver, command)
             driver.restore_setting(command, before)
             if planner is not None:
                 planner.return_home()
@@ -410,7 +417,7 @@ def needs_deactivation_case(specs: SpecSet, command: CommandSpec) -> Case:
         finally:
             message = exchange.message
             if message is None or message.code not in (1026, 1027):
-                _undo(driver, command, exchange)
+                _undo(driver, command)
                 driver.restore_setting(command, before)
 
     return make_case(
@@ -482,12 +489,12 @@ def arity_case(specs: SpecSet, command: CommandSpec) -> Case | None:
             )
         finally:
             if exchange.message is None or exchange.message.code != 1003:
-                _undo(driver, command, exchange)
+                _undo(driver, command)  # its CLEANUP included
                 driver.restore_setting(command, before)
                 if _queued(command):
                     driver.known_state(activated=True)
-            for cleanup in CLEANUP.get(command.name, ()):
-                driver.exchange(cleanup)
+            else:
+                _cleanup(driver, command)
 
     return make_case(
         specs,
@@ -531,10 +538,10 @@ def range_case(specs: SpecSet, command: CommandSpec, invalid: InvalidValue, suff
         finally:
             message = exchange.message
             if message is None or "error" not in getattr(specs.codes.get(message.code), "tables", ("error",)):
-                _undo(driver, command, exchange)
+                _undo(driver, command)  # its CLEANUP included
                 driver.restore_setting(command, before)
-            for cleanup in CLEANUP.get(command.name, ()):
-                driver.exchange(cleanup)
+            else:
+                _cleanup(driver, command)
 
     arg = command.args[invalid.index]
     return make_case(
@@ -577,6 +584,3 @@ def command_cases(specs: SpecSet) -> list[Case]:
             suffix = slug if seen[slug] == 1 else f"{slug}-{seen[slug]}"
             cases.append(range_case(specs, command, invalid, suffix))
     return cases
-
-
-CaseFactory = Callable[["SpecSet"], list["Case"]]
