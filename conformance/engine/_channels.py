@@ -8,8 +8,9 @@ case) and applies the :class:`~conformance.engine._guard.MotionGuard` to every c
 from __future__ import annotations
 
 import threading
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Protocol, cast
+from typing import TYPE_CHECKING, Any, Protocol, TypeVar, cast
 
 from conformance.engine._case import DryRunStop, SuiteError
 from conformance.engine._guard import MotionGuard
@@ -18,6 +19,8 @@ from conformance.transcript import Recorder
 
 if TYPE_CHECKING:
     from conformance.transport import ControlChannel, MonitoringChannel, StimulusChannel
+
+_Channel = TypeVar("_Channel")
 
 
 class ChannelFactory(Protocol):
@@ -83,43 +86,35 @@ class TrackingFactory:
     def endpoint_gone(self) -> bool:
         return self.consecutive_failures >= self.gone_after
 
-    def _succeeded(self) -> None:
+    def _opened(self, open_channel: Callable[..., _Channel], *args: Any) -> _Channel:
+        """Open through ``inner``; a connect failure counts toward "endpoint gone", a success resets it.
+
+        A :class:`SuiteError` is the suite's own failure (e.g. no stimulus port given), not the endpoint's:
+        it never counts (an error of the suite is never blamed on the robot).
+        """
+        try:
+            channel = open_channel(*args)
+        except SuiteError:
+            raise
+        except Exception as error:
+            with self._lock:
+                self.consecutive_failures += 1
+                self.last_failure = describe_error(error)
+            raise
         with self._lock:
             self.consecutive_failures = 0
-
-    def _failed(self, error: BaseException) -> None:
-        with self._lock:
-            self.consecutive_failures += 1
-            self.last_failure = describe_error(error)
+        return channel
 
     def open_control(
         self, recorder: Recorder, guard: MotionGuard, timeout: float, read_banner: bool = True
     ) -> ControlChannel:
-        try:
-            channel = self.inner.open_control(recorder, guard, timeout, read_banner)
-        except Exception as error:
-            self._failed(error)
-            raise
-        self._succeeded()
-        return channel
+        return self._opened(self.inner.open_control, recorder, guard, timeout, read_banner)
 
     def open_monitor(self, recorder: Recorder, timeout: float) -> MonitoringChannel:
-        try:
-            channel = self.inner.open_monitor(recorder, timeout)
-        except Exception as error:
-            self._failed(error)
-            raise
-        self._succeeded()
-        return channel
+        return self._opened(self.inner.open_monitor, recorder, timeout)
 
     def open_stimulus(self, recorder: Recorder, timeout: float) -> StimulusChannel:
-        try:
-            channel = self.inner.open_stimulus(recorder, timeout)
-        except Exception as error:
-            self._failed(error)
-            raise
-        self._succeeded()
-        return channel
+        return self._opened(self.inner.open_stimulus, recorder, timeout)
 
 
 def describe_error(error: BaseException) -> str:
