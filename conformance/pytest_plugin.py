@@ -20,7 +20,17 @@ from typing import Any
 
 import pytest
 
-from conformance.engine import Case, CaseResult, Outcome, Profile, Runner, RunOptions, RunRecord, Target
+from conformance.engine import (
+    Case,
+    CaseResult,
+    Outcome,
+    Profile,
+    Runner,
+    RunOptions,
+    RunRecord,
+    Target,
+    velocity_percent,
+)
 
 SUITE_PACKAGE = "conformance.suite"
 MARKERS = {
@@ -73,6 +83,10 @@ def pytest_configure(config: pytest.Config) -> None:
             "a robot accepts one control connection: run the conformance suite against --target with one "
             "xdist worker (-n 0 or -n 1)"
         )
+    try:
+        velocity_percent(config.getoption("conformance_velocity"), emulated=True)
+    except ValueError as error:
+        raise pytest.UsageError(f"--conformance-velocity: {error}") from None
 
 
 def _suite_directory(config: pytest.Config) -> Path | None:
@@ -142,7 +156,7 @@ class ConformanceItem(pytest.Item):
             self.add_report_section("call", "informational", "\n".join(notes))
 
     def repr_failure(self, excinfo: pytest.ExceptionInfo[BaseException], style: Any = None) -> str:
-        if isinstance(excinfo.value, CaseFailed):
+        if isinstance(excinfo.value, CaseFailed | pytest.UsageError):
             return str(excinfo.value)
         return str(super().repr_failure(excinfo))
 
@@ -190,9 +204,12 @@ class _PluginState:
     def _target(self) -> Target:
         host = self.config.getoption("target")
         if host is None:
-            from conformance.engine._main import _bundled_emulator
+            from conformance.engine import UsageError, bundled_emulator
 
-            return self._stack.enter_context(_bundled_emulator())
+            try:
+                return self._stack.enter_context(bundled_emulator())
+            except UsageError as error:
+                raise pytest.UsageError(f"meca-conformance: {error}") from None
         return Target(
             host=str(host),
             control_port=int(self.config.getoption("control_port")),
@@ -203,20 +220,14 @@ class _PluginState:
 
     def _start(self) -> Runner:
         from conformance.engine import TransportChannelFactory, load_baseline
-        from conformance.engine._options import (
-            DEFAULT_EMULATOR_VELOCITY_PERCENT,
-            DEFAULT_REAL_VELOCITY_PERCENT,
-        )
 
         target = self._target()
-        velocity = self.config.getoption("conformance_velocity")
-        if velocity is None:
-            velocity = DEFAULT_EMULATOR_VELOCITY_PERCENT if target.emulated else DEFAULT_REAL_VELOCITY_PERCENT
         options = RunOptions(
             allow_motion=bool(self.config.getoption("allow_motion")),
             profile=Profile(self.config.getoption("conformance_profile")),
             seed=int(self.config.getoption("conformance_seed")),
-            velocity_percent=float(velocity),
+            # validated in pytest_configure: cannot raise here
+            velocity_percent=velocity_percent(self.config.getoption("conformance_velocity"), target.emulated),
         )
         baseline_path = self.config.getoption("conformance_baseline")
         runner = Runner(

@@ -25,8 +25,15 @@ from conformance.engine._channels import (
 )
 from conformance.engine._context import MOTION_NOT_ALLOWED, NO_STIMULUS_PORT, CaseContext, ControlSession
 from conformance.engine._guard import MotionGuard, motion_command_names
-from conformance.engine._main import run_main
-from conformance.engine._options import PROFILE_SETTINGS, Profile, ProfileSettings, RunOptions, Target
+from conformance.engine._main import UsageError, bundled_emulator, run_main
+from conformance.engine._options import (
+    PROFILE_SETTINGS,
+    Profile,
+    ProfileSettings,
+    RunOptions,
+    Target,
+    velocity_percent,
+)
 from conformance.engine._runner import EXIT_DEVIATIONS, EXIT_ERROR, EXIT_OK, RunListener, Runner, RunRecord
 from conformance.engine._select import SelectionError, compile_selection, select_cases
 
@@ -64,10 +71,13 @@ __all__ = [
     "Target",
     "TrackingFactory",
     "TransportChannelFactory",
+    "UsageError",
+    "bundled_emulator",
     "compile_selection",
     "describe_error",
     "load_baseline",
     "motion_command_names",
     "run_main",
     "select_cases",
+    "velocity_percent",
 ]

@@ -17,13 +17,7 @@ from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 from conformance.engine._baseline import Baseline, BaselineError, load_baseline
 from conformance.engine._case import Case, Outcome, SuiteError
 from conformance.engine._channels import DryChannelFactory, DryLog, TransportChannelFactory, describe_error
-from conformance.engine._options import (
-    DEFAULT_EMULATOR_VELOCITY_PERCENT,
-    DEFAULT_REAL_VELOCITY_PERCENT,
-    Profile,
-    RunOptions,
-    Target,
-)
+from conformance.engine._options import Profile, RunOptions, Target, velocity_percent
 from conformance.engine._runner import EXIT_ERROR, EXIT_OK, Runner
 from conformance.engine._select import SelectionError, select_cases
 
@@ -37,12 +31,6 @@ CaseCollector = Callable[[Any], Sequence[Case]]
 
 class UsageError(Exception):
     """A problem with what the user asked for: one line on stderr, exit 2."""
-
-
-def _fail(message: str) -> int:
-    sys.stderr.write(f"{PROG}: error: {message}\n")
-    sys.stderr.flush()
-    return EXIT_ERROR
 
 
 def _load_specs(args: argparse.Namespace) -> SpecSet:
@@ -62,16 +50,15 @@ def _collect(specs: Any) -> Sequence[Case]:
 
 
 def _options(args: argparse.Namespace, emulated: bool) -> RunOptions:
-    velocity = getattr(args, "velocity", None)
-    if velocity is None:
-        velocity = DEFAULT_EMULATOR_VELOCITY_PERCENT if emulated else DEFAULT_REAL_VELOCITY_PERCENT
-    if not 0 < velocity <= 100:
-        raise UsageError(f"--velocity must be in (0, 100] percent, not {velocity:g}")
+    try:
+        velocity = velocity_percent(getattr(args, "velocity", None), emulated)
+    except ValueError as error:
+        raise UsageError(f"--velocity: {error}") from None
     return RunOptions(
         allow_motion=bool(getattr(args, "allow_motion", False)),
         profile=Profile(getattr(args, "profile", "standard") or "standard"),
         seed=int(getattr(args, "seed", 0) or 0),
-        velocity_percent=float(velocity),
+        velocity_percent=velocity,
         dry_run=bool(getattr(args, "dry_run", False)),
     )
 
@@ -208,21 +195,23 @@ def _dry_run_cases(args: argparse.Namespace, specs: Any, cases: Sequence[Case], 
 
 
 @contextlib.contextmanager
-def _bundled_emulator() -> Iterator[Target]:
+def bundled_emulator(**config: Any) -> Iterator[Target]:
+    """The reference emulator on free loopback ports, as the run's target (``run`` without --target, the
+    pytest plugin, the mutants). ``config`` overrides :class:`EmulatorConfig` fields (e.g. a mutant's
+    ``robot_class``). A start failure is a :class:`UsageError` (one line, exit 2), not a traceback."""
     try:
         from conformance.emulator import EmulatorConfig, EmulatorThread
     except ImportError as error:
         raise UsageError(f"the bundled emulator is not available: {error}") from None
-    emulator = EmulatorThread(
-        EmulatorConfig(host="127.0.0.1", control_port=0, monitor_port=0, stimulus_port=0)
-    )
+    settings: dict[str, Any] = {"host": "127.0.0.1", "control_port": 0, "monitor_port": 0, "stimulus_port": 0}
+    emulator = EmulatorThread(EmulatorConfig(**(settings | config)))
     try:
         emulator.start()
     except Exception as error:
         raise UsageError(f"cannot start the bundled emulator: {describe_error(error)}") from None
     try:
         yield Target(
-            host="127.0.0.1",
+            host=emulator.host,
             control_port=emulator.control_port,
             monitor_port=emulator.monitor_port,
             stimulus_port=emulator.stimulus_port,
@@ -252,7 +241,7 @@ def _live_run(
 
     target_context: contextlib.AbstractContextManager[Target]
     if getattr(args, "target", None) is None:
-        target_context = _bundled_emulator()
+        target_context = bundled_emulator()
     else:
         target_context = contextlib.nullcontext(_target_from_args(args))
     with target_context as target:

@@ -34,6 +34,18 @@ DEFAULT_REAL_VELOCITY_PERCENT = 10.0
 DEFAULT_EMULATOR_VELOCITY_PERCENT = 100.0
 
 
+def velocity_percent(requested: float | None, emulated: bool) -> float:
+    """The suite's motion velocity: ``requested`` (``--velocity``), else the target's default.
+
+    Raises ValueError outside (0, 100] percent (the range of SetJointVel, MC › SetJointVel).
+    """
+    if requested is None:
+        return DEFAULT_EMULATOR_VELOCITY_PERCENT if emulated else DEFAULT_REAL_VELOCITY_PERCENT
+    if not 0 < requested <= 100:
+        raise ValueError(f"the velocity must be in (0, 100] percent, not {requested:g}")
+    return float(requested)
+
+
 @dataclass(frozen=True)
 class RunOptions:
     """Run-level knobs a case may read (``ctx.options``)."""

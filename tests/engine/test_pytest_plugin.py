@@ -113,3 +113,12 @@ def test_xdist_with_several_workers_is_refused_against_a_real_target(tmp_path: P
         completed = _run_pytest(tmp_path, endpoint.port, "-n", "2")
     assert completed.returncode != 0
     assert "one control connection" in completed.stderr + completed.stdout
+
+
+def test_a_velocity_outside_0_to_100_percent_is_a_usage_error_not_a_traceback(tmp_path: Path) -> None:
+    with FakeEndpoint() as endpoint:
+        completed = _run_pytest(tmp_path, endpoint.port, "--conformance-velocity", "500")
+    output = completed.stdout + completed.stderr
+    assert completed.returncode == 4, output  # pytest's exit code for a usage error
+    assert "--conformance-velocity: the velocity must be in (0, 100] percent, not 500" in output
+    assert "Traceback" not in output

@@ -1,4 +1,4 @@
-"""The connect-failure count that declares an endpoint gone."""
+"""The connect-failure count that declares an endpoint gone; the velocity option of CLI and plugin."""
 
 from __future__ import annotations
 
@@ -10,6 +10,7 @@ from conformance.engine import (
     MotionGuard,
     SuiteError,
     TrackingFactory,
+    velocity_percent,
 )
 from conformance.transcript import Recorder
 
@@ -50,3 +51,15 @@ def test_a_suite_error_while_opening_is_never_counted_against_the_endpoint() -> 
         tracking.open_stimulus(Recorder(), 1.0)
     assert tracking.consecutive_failures == 0
     assert not tracking.endpoint_gone
+
+
+def test_velocity_defaults_to_full_speed_on_the_emulator_and_a_tenth_on_a_robot() -> None:
+    assert velocity_percent(None, emulated=True) == 100.0
+    assert velocity_percent(None, emulated=False) == 10.0
+    assert velocity_percent(25, emulated=False) == 25.0
+
+
+@pytest.mark.parametrize("requested", [0.0, -5.0, 100.5])
+def test_velocity_outside_0_to_100_percent_is_refused(requested: float) -> None:
+    with pytest.raises(ValueError, match=r"\(0, 100\]"):
+        velocity_percent(requested, emulated=True)
