@@ -144,10 +144,30 @@ def _arguments(specs: SpecSet, command: CommandSpec) -> list[str]:
     return valid_args(specs, command)
 
 
-def _prepare(driver: Driver, command: CommandSpec, state: bool | None) -> None:
+def _driver_for(ctx: CaseContext, command: CommandSpec, state: bool | None, setup: bool = True) -> Driver:
+    """The case's driver with the robot in ``state`` (and the command's SETUP done when ``setup``); a
+    command the suite never sends skips the case."""
+    reason = _skip_reason(ctx.specs, command, ctx)
+    if reason is not None:
+        ctx.skip(reason)
+    driver = Driver(ctx)
     driver.known_state(activated=state)
-    for text in SETUP.get(command.name, ()):
+    for text in SETUP.get(command.name, ()) if setup else ():
         driver.exchange(text)
+    return driver
+
+
+def _harmless_args(driver: Driver, command: CommandSpec) -> list[str]:
+    """Arguments that do nothing harmful should the robot accept them: a motion stays where it is."""
+    if command.category == "motion":
+        return MotionPlanner(driver).still_args(command)
+    return _arguments(driver.specs, command)
+
+
+def _is_refusal(specs: SpecSet, code: int) -> bool:
+    """True when ``code`` is a Table 1 error (an undocumented code counts as one: it is no success)."""
+    spec = specs.codes.get(code)
+    return spec is None or "error" in spec.tables
 
 
 def _cleanup(driver: Driver, command: CommandSpec) -> None:
@@ -268,7 +288,7 @@ def _judge_reply(driver: Driver, command: CommandSpec, exchange: Exchange, args:
         return True
     driver.exercise(f"CODE-{message.code}")
     driver.judge(reply_code_documented, command, message, specs.codes, exchange.transcript)
-    refused = "error" in (specs.codes[message.code].tables if message.code in specs.codes else ("error",))
+    refused = _is_refusal(specs, message.code)
     by_arg = _replies_by_arg(specs, command, args)
     if not refused and by_arg is not None and message.code not in by_arg:
         driver.report(
@@ -288,11 +308,7 @@ def accepted_case(specs: SpecSet, command: CommandSpec) -> Case:
     state = _state_for(command)
 
     def run(ctx: CaseContext) -> None:
-        reason = _skip_reason(specs, command, ctx)
-        if reason is not None:
-            ctx.skip(reason)
-        driver = Driver(ctx)
-        _prepare(driver, command, state)
+        driver = _driver_for(ctx, command, state)
         planner = MotionPlanner(driver) if command.category == "motion" else None
         velocity = planner.conservative_velocity() if planner is not None and planner.moves(command) else None
         if planner is not None and command.name in CARTESIAN_MOVES:
@@ -368,16 +384,8 @@ def other_robot_case(specs: SpecSet, command: CommandSpec) -> Case:
 
 def not_activated_case(specs: SpecSet, command: CommandSpec) -> Case:
     def run(ctx: CaseContext) -> None:
-        reason = _skip_reason(specs, command, ctx)
-        if reason is not None:
-            ctx.skip(reason)
-        driver = Driver(ctx)
-        driver.known_state(activated=False)
-        args = (
-            _arguments(specs, command)
-            if command.category != "motion"
-            else MotionPlanner(driver).still_args(command)
-        )
+        driver = _driver_for(ctx, command, False, setup=False)
+        args = _harmless_args(driver, command)
         before = driver.read_setting(command, args)
         exchange = driver.exchange(invocation(command.name, args))
         try:
@@ -402,11 +410,7 @@ def not_activated_case(specs: SpecSet, command: CommandSpec) -> Case:
 
 def needs_deactivation_case(specs: SpecSet, command: CommandSpec) -> Case:
     def run(ctx: CaseContext) -> None:
-        reason = _skip_reason(specs, command, ctx)
-        if reason is not None:
-            ctx.skip(reason)
-        driver = Driver(ctx)
-        driver.known_state(activated=True)
+        driver = _driver_for(ctx, command, True, setup=False)
         args = _arguments(specs, command)
         before = driver.read_setting(command, args)
         if before is not None and not command.variadic and len(before) >= len(args) and "*" not in before:
@@ -434,16 +438,8 @@ def needs_deactivation_case(specs: SpecSet, command: CommandSpec) -> Case:
 
 def in_error_case(specs: SpecSet, command: CommandSpec) -> Case:
     def run(ctx: CaseContext) -> None:
-        reason = _skip_reason(specs, command, ctx)
-        if reason is not None:
-            ctx.skip(reason)
-        driver = Driver(ctx)
-        driver.known_state(activated=True)
-        args = (
-            MotionPlanner(driver).still_args(command)
-            if command.category == "motion"
-            else _arguments(specs, command)
-        )
+        driver = _driver_for(ctx, command, True, setup=False)
+        args = _harmless_args(driver, command)
         enter_error_mode(driver)
         try:
             exchange = driver.exchange(invocation(command.name, args))
@@ -471,11 +467,7 @@ def arity_case(specs: SpecSet, command: CommandSpec) -> Case | None:
     state = _state_for(command)
 
     def run(ctx: CaseContext) -> None:
-        reason = _skip_reason(specs, command, ctx)
-        if reason is not None:
-            ctx.skip(reason)
-        driver = Driver(ctx)
-        _prepare(driver, command, state)
+        driver = _driver_for(ctx, command, state)
         args = list(wrong)
         if command.category == "motion":
             safe = MotionPlanner(driver).still_args(command)
@@ -513,11 +505,7 @@ def range_case(specs: SpecSet, command: CommandSpec, invalid: InvalidValue, suff
 
     def run(ctx: CaseContext) -> None:
         base = _arguments(specs, command)
-        reason = _skip_reason(specs, command, ctx)
-        if reason is not None:
-            ctx.skip(reason)
-        driver = Driver(ctx)
-        _prepare(driver, command, state)
+        driver = _driver_for(ctx, command, state)
         args = list(base)
         while len(args) <= invalid.index:
             args.append("0")
@@ -537,7 +525,7 @@ def range_case(specs: SpecSet, command: CommandSpec, invalid: InvalidValue, suff
             )
         finally:
             message = exchange.message
-            if message is None or "error" not in getattr(specs.codes.get(message.code), "tables", ("error",)):
+            if message is None or not _is_refusal(specs, message.code):
                 _undo(driver, command)  # its CLEANUP included
                 driver.restore_setting(command, before)
             else:
