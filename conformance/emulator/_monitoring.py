@@ -15,8 +15,10 @@ import asyncio
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
+from conformance.emulator._robot import ON_CHANGE_CODES
+
 if TYPE_CHECKING:
-    from conformance.emulator._robot import RobotCore
+    from conformance.emulator._robot import RobotCore, Value
 
 
 SendFunction = Callable[[bytes], None]
@@ -34,7 +36,7 @@ class MonitoringCycle:
         self._index = 0
         self._period = 0.015
         self.cycles = 0
-        self._last_on_change: dict[int, str] = {}
+        self._last_on_change: dict[int, tuple[Value, ...]] = {}
 
     def start(self) -> None:
         if self._handle is None:
@@ -69,12 +71,12 @@ class MonitoringCycle:
         """The bytes of one cycle: the periodic messages, [2230] last; on-change optional data first."""
         robot = self.robot
         parts: list[bytes] = []
-        for code in (2218, 2219):
+        for code in ON_CHANGE_CODES:
             if code in robot.realtime_codes:
+                values = robot.realtime_values(code, now)
                 body = robot.realtime_body(code, now)
-                value = body.split(",", 1)[1] if body is not None and "," in body else body
-                if body is not None and value is not None and self._last_on_change.get(code) != value:
-                    self._last_on_change[code] = value
+                if values is not None and body is not None and self._last_on_change.get(code) != values:
+                    self._last_on_change[code] = values
                     parts.append(robot.format_message(code, body))
             else:
                 self._last_on_change.pop(code, None)

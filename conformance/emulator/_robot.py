@@ -48,6 +48,12 @@ RESET_BUTTON_STOPS = frozenset({3069, 3070, 3080, 3082, 3083, 3085, 3087})
 #: connection drop, CY MinorErrorResettable for 3087).
 RESUME_MOTION_STOPS = frozenset({3032, 3081, 3086, 3087})
 
+#: Real-time data whose payload has no timestamp: GetJoints [2026] and GetPose [2027] (RT chapter).
+UNSTAMPED_REALTIME_CODES = frozenset({2026, 2027})
+#: Real-time codes the monitoring port sends only when their value changes (2218 elbow, 2219 turn
+#: configuration; Table 3 chg), not every cycle.
+ON_CHANGE_CODES = (2218, 2219)
+
 #: Defaults used when commands.yaml gives none (facts §2; §3.1.5).
 FALLBACK_DEFAULTS: dict[str, tuple[Value, ...]] = {
     "SetJointVel": (25.0,),
@@ -820,45 +826,48 @@ class RobotCore:
     # ----------------------------------------------------------------------------------------------
     def periodic_codes(self) -> tuple[int, ...]:
         """Codes sent every monitoring interval before [2230] (§3.1.2; MON-DEFAULT-PERIODIC)."""
-        enabled = tuple(c for c in self.realtime_codes if c not in (2218, 2219))
+        enabled = tuple(c for c in self.realtime_codes if c not in ON_CHANGE_CODES)
         return tuple(dict.fromkeys((*self.catalog.periodic_codes, *enabled)))
 
     def monitoring_period(self) -> float:
         return self.monitoring_interval
 
-    def realtime_body(self, code: int, now: float) -> str | None:
-        """Payload of a real-time code at ``now`` (the GetRt* reply payloads, RT chapter), or None."""
-        t = str(self.timestamp_us(now))
-        joints = self.current_joints(now)
-        if code == 2026:
-            return self.format_values(joints)
-        if code == 2027:
-            return self.format_values(self.current_pose(joints=joints).as_tuple())
-        if code in (2200, 2210):
-            return f"{t},{self.format_values(joints)}"
-        if code in (2201, 2211):
-            return f"{t},{self.format_values(self.current_pose(joints=joints).as_tuple())}"
+    def realtime_values(self, code: int, now: float) -> tuple[Value, ...] | None:
+        """Values of a real-time code at ``now``, timestamp excluded (the GetRt* reply payloads, RT
+        chapter), or None for a code that is not real-time data."""
+        if code in (2026, 2200, 2210):
+            return self.current_joints(now)
+        if code in (2027, 2201, 2211):
+            return self.current_pose(now).as_tuple()
         if code in (2202, 2212):
-            return f"{t},{self.format_values(self.current_joint_velocity(now))}"
+            return self.current_joint_velocity(now)
         if code in (2203, 2213):
-            return f"{t},{self.format_values(ZERO_JOINTS)}"
+            return ZERO_JOINTS
         if code in (2204, 2214):
-            return f"{t},{self.format_values(self.current_cartesian_velocity(now))}"
+            return self.current_cartesian_velocity(now)
         if code in (2208, 2218):
-            return f"{t},{self.elbow(joints)}"
+            return (self.elbow(self.current_joints(now)),)
         if code in (2209, 2219):
-            return f"{t},{self.turn(joints)}"
+            return (self.turn(self.current_joints(now)),)
         if code == 2228:
-            return f"{t},{self.format_values(self.frame('SetWrf', active=False).as_tuple())}"
+            return self.frame("SetWrf", active=False).as_tuple()
         if code == 2229:
-            return f"{t},{self.format_values(self.frame('SetTrf', active=False).as_tuple())}"
+            return self.frame("SetTrf", active=False).as_tuple()
         if code == 2343:
-            return f"{t},{self.format_value(0.0)}"
+            return (0.0,)
         if code == 2250:  # baseboard, PSU, safety MCU, then the four motors (°C)
-            return f"{t},{self.format_values((40.0, 38.0, 36.0, 35.0, 35.0, 33.0, 33.0))}"
+            return (40.0, 38.0, 36.0, 35.0, 35.0, 33.0, 33.0)
         if code == 2251:
-            return f"{t},{self.format_values((0.0, 0.0, 0.0, 0.0))}"
+            return (0.0, 0.0, 0.0, 0.0)
         return None
+
+    def realtime_body(self, code: int, now: float) -> str | None:
+        """Payload of a real-time code at ``now``: ``t,values`` (Table 3), GetJoints/GetPose without t."""
+        values = self.realtime_values(code, now)
+        if values is None:
+            return None
+        text = self.format_values(values)
+        return text if code in UNSTAMPED_REALTIME_CODES else f"{self.timestamp_us(now)},{text}"
 
     def periodic_messages(self, now: float) -> list[tuple[int, str]]:
         """One monitoring cycle: the periodic set, then [2230][t] last (Table 3)."""

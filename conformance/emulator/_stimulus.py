@@ -13,6 +13,25 @@ if TYPE_CHECKING:
     from conformance.emulator._handlers import Robot
 
 OPERATION_MODES = {"locked": 0, "automatic": 1, "manual": 2}
+#: Stimuli with a 1 (press, assert) or 0 (release, clear) argument, and the robot method each calls
+#: (looked up on the robot, so a mutant's override is the one called).
+SWITCHES = {
+    "estop": "stimulus_estop",
+    "pstop1": "stimulus_pstop1",
+    "pstop2": "stimulus_pstop2",
+    "enabling-device": "stimulus_enabling_device",
+    "minor-error": "stimulus_minor_error",
+    "torque-limit": "stimulus_torque_limit",
+}
+#: Stimuli without an argument, and the robot method each calls.
+ACTIONS = {
+    "reset": "stimulus_reset",
+    "voltage-fluctuation": "stimulus_voltage_fluctuation",
+    "reboot": "reboot",
+    "redundancy-fault": "stimulus_redundancy_fault",
+    "standstill-fault": "stimulus_standstill_fault",
+    "drop-connection": "stimulus_drop_connection",
+}
 #: Table 1 faults the stimulus port can raise (docs/contracts.md "fault CODE").
 FAULT_CODES = frozenset(
     {3005, 3006, 3009, 3014, 3026, 3027, 3029, 3037, 3041, 3042, 3043, 3044, 3045, 3046, 3047, 3049, 3050}
@@ -44,44 +63,21 @@ class StimulusHandler:
 
     def dispatch(self, name: str, args: list[str]) -> str:
         robot = self.robot
-        if name in {"estop", "pstop1", "pstop2", "enabling-device", "minor-error", "torque-limit"}:
-            on = _switch(name, args)
-            {
-                "estop": robot.stimulus_estop,
-                "pstop1": robot.stimulus_pstop1,
-                "pstop2": robot.stimulus_pstop2,
-                "enabling-device": robot.stimulus_enabling_device,
-                "minor-error": robot.stimulus_minor_error,
-                "torque-limit": robot.stimulus_torque_limit,
-            }[name](on)
-        elif name == "reset":
+        if name in SWITCHES:
+            getattr(robot, SWITCHES[name])(_switch(name, args))
+        elif name in ACTIONS:
             _no_args(name, args)
-            robot.stimulus_reset()
+            if name == "drop-connection" and not robot.link.control_connected:
+                raise ValueError("no control connection")
+            getattr(robot, ACTIONS[name])()
         elif name == "operation-mode":
             if len(args) != 1 or args[0].lower() not in OPERATION_MODES:
                 raise ValueError("operation-mode needs locked, automatic or manual")
             robot.stimulus_operation_mode(OPERATION_MODES[args[0].lower()])
-        elif name == "voltage-fluctuation":
-            _no_args(name, args)
-            robot.stimulus_voltage_fluctuation()
-        elif name == "reboot":
-            _no_args(name, args)
-            robot.reboot()
-        elif name == "redundancy-fault":
-            _no_args(name, args)
-            robot.stimulus_redundancy_fault()
-        elif name == "standstill-fault":
-            _no_args(name, args)
-            robot.stimulus_standstill_fault()
         elif name == "fault":
             if len(args) != 1 or not args[0].isdigit() or int(args[0]) not in FAULT_CODES:
                 raise ValueError(f"fault needs one of {', '.join(str(c) for c in sorted(FAULT_CODES))}")
             robot.stimulus_fault(int(args[0]))
-        elif name == "drop-connection":
-            _no_args(name, args)
-            if not robot.link.control_connected:
-                raise ValueError("no control connection")
-            robot.stimulus_drop_connection()
         elif name == "status":
             return self.status_line()
         else:
