@@ -7,7 +7,8 @@ deadline, never for a fixed time.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
@@ -91,6 +92,37 @@ def set_realtime(driver: Driver, items: Sequence[str]) -> RobotMessage | None:
     return driver.exchange(f"SetRealTimeMonitoring({','.join(items)})").message
 
 
+@contextmanager
+def realtime_set_restored(driver: Driver) -> Iterator[list[str]]:
+    """The optional set enabled now (GetRealTimeMonitoring); put back when the block ends."""
+    previous = realtime_set(driver)
+    try:
+        yield previous
+    finally:
+        set_realtime(driver, previous)
+
+
+def _judge_periodic_set(
+    driver: Driver,
+    received: Sequence[ReceivedMessage],
+    expected: frozenset[int] | set[int],
+    requirement: str,
+    section: str,
+    min_cycles: int = 2,
+) -> None:
+    """Every cycle carries the default periodic set plus ``expected`` (disputed default codes are notes)."""
+    driver.judge(
+        periodic_set_conformance,
+        messages_of(received),
+        default_periodic_codes(driver.specs) | expected,
+        driver.specs.codes,
+        requirement,
+        section,
+        open_default_codes(driver.specs),
+        min_cycles,
+    )
+
+
 def _judge_stream(driver: Driver, received: Sequence[ReceivedMessage]) -> None:
     """Blanks and documented ports for every monitoring message seen by a case."""
     replies = documented_reply_codes(driver.specs)
@@ -136,27 +168,13 @@ def default_set_case(specs: SpecSet) -> Case:
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
         driver.known_state(activated=None)
-        previous = realtime_set(driver)
-        monitor = ctx.open_monitor()
-        try:
+        with realtime_set_restored(driver) as previous:
+            monitor = ctx.open_monitor()
             if previous:
                 set_realtime(driver, [])
             received = collect_cycles(driver, monitor, CYCLES + 2)
             _judge_stream(driver, received)
-            messages = messages_of(received)
-            driver.judge(
-                periodic_set_conformance,
-                messages,
-                default_periodic_codes(specs),
-                specs.codes,
-                requirement,
-                section,
-                open_default_codes(specs),
-                2,
-            )
-        finally:
-            if previous:
-                set_realtime(driver, previous)
+            _judge_periodic_set(driver, received, frozenset(), requirement, section)
 
     return make_case(
         specs,
@@ -216,9 +234,8 @@ def replace_case(specs: SpecSet) -> Case:
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
         driver.known_state(activated=None)
-        previous = realtime_set(driver)
-        monitor = ctx.open_monitor()
-        try:
+        with realtime_set_restored(driver):
+            monitor = ctx.open_monitor()
             set_realtime(driver, ["All"])
             reply = set_realtime(driver, ["2201"])
             driver.judge(enabled_set_reported, reply, {2201}, requirement, section)
@@ -226,18 +243,7 @@ def replace_case(specs: SpecSet) -> Case:
             driver.judge(enabled_set_reported, read, {2201}, requirement, section)
             received = collect_cycles(driver, monitor, CYCLES + 2)
             _judge_stream(driver, received)
-            driver.judge(
-                periodic_set_conformance,
-                messages_of(received),
-                default_periodic_codes(specs) | {2201},
-                specs.codes,
-                requirement,
-                section,
-                open_default_codes(specs),
-                2,
-            )
-        finally:
-            set_realtime(driver, previous)
+            _judge_periodic_set(driver, received, {2201}, requirement, section)
 
     return make_case(
         specs,
@@ -255,27 +261,15 @@ def all_case(specs: SpecSet) -> Case:
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
         driver.known_state(activated=None)
-        previous = realtime_set(driver)
-        monitor = ctx.open_monitor()
         everything = optional_codes(specs)
-        try:
+        with realtime_set_restored(driver):
+            monitor = ctx.open_monitor()
             reply = set_realtime(driver, ["All"])
             driver.judge(enabled_set_reported, reply, everything, requirement, section)
             received = collect_cycles(driver, monitor, CYCLES + 2)
             _judge_stream(driver, received)
             periodic = {code for code in everything if specs.codes[code].prd}
-            driver.judge(
-                periodic_set_conformance,
-                messages_of(received),
-                default_periodic_codes(specs) | periodic,
-                specs.codes,
-                requirement,
-                section,
-                open_default_codes(specs),
-                2,
-            )
-        finally:
-            set_realtime(driver, previous)
+            _judge_periodic_set(driver, received, periodic, requirement, section)
 
     return make_case(
         specs,
@@ -293,15 +287,12 @@ def _with_all_enabled(
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
         driver.known_state(activated=None)
-        previous = realtime_set(driver)
-        monitor = ctx.open_monitor()
-        try:
+        with realtime_set_restored(driver):
+            monitor = ctx.open_monitor()
             set_realtime(driver, ["All"])  # every optional message carries a timestamp
             received = collect_cycles(driver, monitor, CYCLES + 1)
             _judge_stream(driver, received)
             judge(driver, messages_of(received))
-        finally:
-            set_realtime(driver, previous)
 
     return make_case(specs, case_id, title, run, markers=["monitoring"])
 
@@ -432,18 +423,9 @@ def control_copy_case(specs: SpecSet) -> Case:
                 driver.judge(
                     sent_on_documented_port, item, specs.codes, True, (), documented_reply_codes(specs)
                 )
-            driver.judge(
-                periodic_set_conformance,
-                messages_of(received),
-                default_periodic_codes(specs)
-                | {int(c) for c in realtime_set(driver) if c.isdigit()}
-                & {c for c in optional_codes(specs) if specs.codes[c].prd},
-                specs.codes,
-                requirement,
-                section,
-                open_default_codes(specs),
-                1,
-            )
+            enabled = {int(c) for c in realtime_set(driver) if c.isdigit()}
+            periodic = {c for c in optional_codes(specs) if specs.codes[c].prd}
+            _judge_periodic_set(driver, received, enabled & periodic, requirement, section, 1)
         finally:
             driver.exchange("SetCtrlPortMonitoring(0)")
         # Off again: after the reply, a full monitoring cycle later, nothing periodic on control.
