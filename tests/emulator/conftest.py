@@ -167,24 +167,24 @@ def emulator(emulator_config: EmulatorConfig) -> Iterator[EmulatorThread]:
         thread.stop()
 
 
-@pytest.fixture
-def control(emulator: EmulatorThread) -> Iterator[Wire]:
-    wire = Wire(emulator.control_port)
+def _greeted_wire(port: int) -> Iterator[Wire]:
+    """A client of ``port`` that has read the [3000] banner (§3.1.1, §3.1.2), closed afterwards."""
+    wire = Wire(port)
     wire.wait_for(3000)
     try:
         yield wire
     finally:
         wire.close()
+
+
+@pytest.fixture
+def control(emulator: EmulatorThread) -> Iterator[Wire]:
+    yield from _greeted_wire(emulator.control_port)
 
 
 @pytest.fixture
 def monitor(emulator: EmulatorThread) -> Iterator[Wire]:
-    wire = Wire(emulator.monitor_port)
-    wire.wait_for(3000)
-    try:
-        yield wire
-    finally:
-        wire.close()
+    yield from _greeted_wire(emulator.monitor_port)
 
 
 @pytest.fixture

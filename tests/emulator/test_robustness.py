@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import socket
 import threading
+from collections.abc import Callable
+from typing import TypeVar
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -16,6 +18,8 @@ from hypothesis import strategies as st
 from conformance.emulator import EmulatorConfig, EmulatorThread, load_catalog
 
 from .conftest import Wire
+
+Example = TypeVar("Example")
 
 ROBUST = settings(
     derandomize=True,
@@ -71,14 +75,20 @@ def _no_emulator_errors(caplog: pytest.LogCaptureFixture) -> None:
     assert failures == [], failures[0].getMessage() if failures else ""
 
 
-def test_random_bytes_never_crash_the_emulator_or_stall_monitoring(caplog: pytest.LogCaptureFixture) -> None:
+def _fuzz_control_port(
+    strategy: st.SearchStrategy[Example],
+    send: Callable[[Wire, Example], None],
+    caplog: pytest.LogCaptureFixture,
+) -> None:
+    """Send every example on the control port of one emulator; after each, the emulator must still
+    answer and stream, and at the end it must have logged no failure."""
     with EmulatorThread(EmulatorConfig()) as emulator:
         session = _Session(emulator)
 
         @ROBUST
-        @given(st.binary(max_size=300))
-        def feed(data: bytes) -> None:
-            session.control.send_bytes(data + b"\0")
+        @given(strategy)
+        def feed(example: Example) -> None:
+            send(session.control, example)
             session.check_alive()
 
         try:
@@ -86,26 +96,25 @@ def test_random_bytes_never_crash_the_emulator_or_stall_monitoring(caplog: pytes
         finally:
             session.close()
     _no_emulator_errors(caplog)
+
+
+def _send_bytes(control: Wire, data: bytes) -> None:
+    control.send_bytes(data + b"\0")
+
+
+def _send_commands(control: Wire, commands: list[str]) -> None:
+    for text in commands:
+        control.send(text)
+
+
+def test_random_bytes_never_crash_the_emulator_or_stall_monitoring(caplog: pytest.LogCaptureFixture) -> None:
+    _fuzz_control_port(st.binary(max_size=300), _send_bytes, caplog)
 
 
 def test_random_command_text_never_crashes_the_emulator_or_stalls_monitoring(
     caplog: pytest.LogCaptureFixture,
 ) -> None:
-    with EmulatorThread(EmulatorConfig()) as emulator:
-        session = _Session(emulator)
-
-        @ROBUST
-        @given(st.lists(COMMAND_TEXT, min_size=1, max_size=5))
-        def feed(commands: list[str]) -> None:
-            for text in commands:
-                session.control.send(text)
-            session.check_alive()
-
-        try:
-            feed()
-        finally:
-            session.close()
-    _no_emulator_errors(caplog)
+    _fuzz_control_port(st.lists(COMMAND_TEXT, min_size=1, max_size=5), _send_commands, caplog)
 
 
 def test_hundred_concurrent_control_connections_admit_exactly_one(emulator: EmulatorThread) -> None:

@@ -13,6 +13,16 @@ def state_message(code: int, value: int):  # type: ignore[no-untyped-def]
     return lambda m: m.code == code and m.body == str(value)
 
 
+def clear_stop(control: Wire, stimulus: Stimulus, code: int, release: str | None = None) -> None:
+    """The stop's cause goes away (``release``, for a stop that has one): its state goes to 2, "no longer
+    present, not reset"; then the Reset button clears it to 0 (§3.3.3, §3.3.7; RT › GetSafetyStopStatus)."""
+    if release is not None:
+        assert stimulus.send(release) == "ok"
+    control.wait_for(state_message(code, 2))
+    assert stimulus.send("reset") == "ok"
+    control.wait_for(state_message(code, 0))
+
+
 def start_moving(control: Wire) -> None:
     control.send("SetJointVel(5)")
     control.send("MoveJoints(60,0,0,0)")
@@ -31,10 +41,7 @@ def test_estop_deactivates_and_needs_release_reset_and_activation(control: Wire,
     assert status(control)[0] == 0
     assert control.request("MoveJoints(0,0,0,0)").code == 1005
     assert control.request("ActivateRobot").code == 1013
-    stimulus.send("estop 0")
-    control.wait_for(state_message(3070, 2))
-    stimulus.send("reset")
-    control.wait_for(state_message(3070, 0))
+    clear_stop(control, stimulus, 3070, release="estop 0")
     assert control.request("ActivateRobot").code == 2000
 
 
@@ -43,10 +50,7 @@ def test_pstop1_deactivates_like_the_estop(control: Wire, stimulus: Stimulus, mo
     stimulus.send("pstop1 1")
     monitor.wait_for(state_message(3069, 1))
     control.wait_for(2004)
-    stimulus.send("pstop1 0")
-    control.wait_for(state_message(3069, 2))
-    stimulus.send("reset")
-    control.wait_for(state_message(3069, 0))
+    clear_stop(control, stimulus, 3069, release="pstop1 0")
     activate(control)
 
 
@@ -88,9 +92,7 @@ def test_pstop2_pause_motion_keeps_the_queue(emulator: EmulatorThread, stimulus:
 
 def test_enabling_device_in_manual_mode_pauses_and_resumes(control: Wire, stimulus: Stimulus) -> None:
     assert stimulus.send("operation-mode manual") == "ok"
-    control.wait_for(state_message(3080, 2))
-    stimulus.send("reset")
-    control.wait_for(state_message(3080, 0))
+    clear_stop(control, stimulus, 3080)
     assert control.request("ActivateRobot").code == 1013  # enabling device not pressed half-way
     stimulus.send("enabling-device 1")
     control.wait_for(state_message(3081, 2))
@@ -113,10 +115,7 @@ def test_operation_mode_switch_to_locked_reports_1(control: Wire, stimulus: Stim
     control.wait_for(state_message(3080, 1))
     control.wait_for(2004)
     assert control.request("GetOperationMode").body == "0"
-    stimulus.send("operation-mode automatic")
-    control.wait_for(state_message(3080, 2))
-    stimulus.send("reset")
-    control.wait_for(state_message(3080, 0))
+    clear_stop(control, stimulus, 3080, release="operation-mode automatic")
     activate(control)
 
 
@@ -161,9 +160,7 @@ def test_standstill_fault_goes_1_then_2_then_0(control: Wire, stimulus: Stimulus
     control.send("PauseMotion")
     stimulus.send("standstill-fault")
     control.wait_for(state_message(3085, 1))
-    control.wait_for(state_message(3085, 2))
-    stimulus.send("reset")
-    control.wait_for(state_message(3085, 0))
+    clear_stop(control, stimulus, 3085)
 
 
 def test_minor_error_is_reset_after_its_cause_resolves(control: Wire, stimulus: Stimulus) -> None:
@@ -171,10 +168,7 @@ def test_minor_error_is_reset_after_its_cause_resolves(control: Wire, stimulus: 
     stimulus.send("minor-error 1")
     control.wait_for(state_message(3087, 1))
     control.wait_for(2004)
-    stimulus.send("minor-error 0")
-    control.wait_for(state_message(3087, 2))
-    stimulus.send("reset")
-    control.wait_for(state_message(3087, 0))
+    clear_stop(control, stimulus, 3087, release="minor-error 0")
     activate(control)
 
 
