@@ -5,6 +5,7 @@ from __future__ import annotations
 import re
 import time
 
+from conformance.emulator import EmulatorThread
 from conformance.protocol import RobotMessage
 
 from .conftest import Wire, activate
@@ -22,7 +23,10 @@ def test_each_cycle_has_the_default_periodic_set_and_ends_with_2230(monitor: Wir
     codes = [m.code for m in cycle]
     assert codes[-1] == 2230
     assert {2026, 2027} <= set(codes)
-    assert len(cycle[0].body.split(",")) == 4 if cycle[0].code in (2026, 2027) else True
+    # GetJoints / GetPose payloads: four values, no timestamp (RT › GetJoints, GetPose; SCARA: 4 joints)
+    for message in cycle:
+        if message.code in (2026, 2027):
+            assert len(message.body.split(",")) == 4, message
 
 
 def test_timestamps_are_monotonic_integer_microseconds(monitor: Wire) -> None:
@@ -108,7 +112,7 @@ def test_pose_in_the_stream_accounts_for_the_tool_frame(control: Wire, monitor: 
     )
 
 
-def test_fifty_monitoring_clients_each_get_the_stream(emulator) -> None:  # type: ignore[no-untyped-def]
+def test_fifty_monitoring_clients_each_get_the_stream(emulator: EmulatorThread) -> None:
     wires = [Wire(emulator.monitor_port) for _ in range(50)]
     try:
         for wire in wires:

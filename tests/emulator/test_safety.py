@@ -2,14 +2,17 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import pytest
 
 from conformance.emulator import EmulatorThread
+from conformance.protocol import RobotMessage
 
 from .conftest import Stimulus, Wire, activate, status, wait_moving
 
 
-def state_message(code: int, value: int):  # type: ignore[no-untyped-def]
+def state_message(code: int, value: int) -> Callable[[RobotMessage], bool]:
     return lambda m: m.code == code and m.body == str(value)
 
 
