@@ -169,6 +169,8 @@ def _run_step(
                 sent_on = None
                 driver.control.send(text)
             observer.wait_event(min(0.5, max(0.01, deadline - time.monotonic())))
+        if step.send and any(m.optional for m in expectation.messages):
+            _barrier(driver)
         messages = observer.observed(start, port)
         if judged:
             driver.judge(
@@ -210,6 +212,15 @@ def _run_step(
                 )
             )
     return start
+
+
+def _barrier(driver: Driver) -> None:
+    """Wait until the robot has answered everything sent before (SyncCmdQueue): an optional reply such
+    as [2043] to ResumeMotion is then judged present or absent, never by how fast it came."""
+    try:
+        driver.control.barrier(timeout=driver.wait_s(), since=driver.control.mark())
+    except LinkError:
+        return  # no barrier (a connection lost, a robot that does not answer): the window stays as it is
 
 
 def _describe(step: Step, index: int) -> str:
