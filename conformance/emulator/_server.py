@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import asyncio
 import collections
+import ipaddress
 import logging
 from typing import cast
 
@@ -184,7 +185,7 @@ class Emulator:
             self._servers.append(monitor)
             if self.config.stimulus_port is not None:
                 stimulus = await loop.create_server(
-                    lambda: StimulusConnection(self), host, self.config.stimulus_port
+                    lambda: StimulusConnection(self), stimulus_host(host), self.config.stimulus_port
                 )
                 self._servers.append(stimulus)
                 self.stimulus_port = _port_of(stimulus)
@@ -307,6 +308,17 @@ class Emulator:
             except Exception:  # never let one command kill the emulator (issue 8, robustness)
                 LOG.exception("emulator failed on a control-port event")
                 robot.reply(1040)
+
+
+def stimulus_host(host: str) -> str:
+    """Where the stimulus port listens: loopback only (interfaces.md, "Stimulus port"), whatever --host
+    says. It presses the E-Stop and reboots the robot; the network must not reach it."""
+    if host == "localhost":
+        return host
+    try:
+        return host if ipaddress.ip_address(host).is_loopback else "127.0.0.1"
+    except ValueError:
+        return "127.0.0.1"
 
 
 def _port_of(server: asyncio.Server) -> int:

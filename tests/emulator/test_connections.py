@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+import ipaddress
 import re
 
+import pytest
+
 from conformance.emulator import EmulatorConfig, EmulatorThread
+from conformance.emulator._server import stimulus_host
 
 from .conftest import Wire
 
@@ -112,3 +116,27 @@ def test_ctrl_port_monitoring_copies_the_stream_and_sends_the_status(control: Wi
     control.wait_for(2096)
     control.barrier()
     assert all(m.code not in (2230, 2026) for m in control.barrier())
+
+
+@pytest.mark.parametrize(
+    ("host", "stimulus"),
+    [
+        ("127.0.0.1", "127.0.0.1"),
+        ("127.0.0.2", "127.0.0.2"),
+        ("::1", "::1"),
+        ("localhost", "localhost"),
+        ("0.0.0.0", "127.0.0.1"),
+        ("192.168.0.100", "127.0.0.1"),
+        ("robot.example", "127.0.0.1"),
+    ],
+)
+def test_the_stimulus_port_listens_on_loopback_whatever_the_host(host: str, stimulus: str) -> None:
+    assert stimulus_host(host) == stimulus
+
+
+def test_the_bundled_emulator_listens_on_loopback_only(emulator: EmulatorThread) -> None:
+    running = emulator.emulator
+    assert running is not None
+    for server in running._servers:
+        for sock in server.sockets:
+            assert ipaddress.ip_address(sock.getsockname()[0]).is_loopback
