@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import asyncio
 import errno
+import gc
 import signal
 import sys
 from pathlib import Path
@@ -51,6 +52,11 @@ async def serve(config: EmulatorConfig, announce: bool = True) -> int:
         else:
             sys.stderr.write(f"meca-conformance: error: cannot listen on {config.host}: {error}\n")
         return EXIT_USAGE
+    # Everything loaded so far (specs, catalog, modules) lives as long as the process. Freezing it keeps
+    # the collector from re-scanning it: a full collection of the ~33 000 start-up objects takes ~9 ms
+    # here, more than half a monitoring period (default 15 ms, §3.1.2), and would delay a cycle.
+    gc.collect()
+    gc.freeze()
     stop = asyncio.Event()
     loop = asyncio.get_running_loop()
     for signum in (signal.SIGINT, signal.SIGTERM):
