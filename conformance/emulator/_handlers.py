@@ -28,6 +28,7 @@ from conformance.emulator._motion import (
     shortest_rotation,
 )
 from conformance.emulator._robot import (
+    FALLBACK_DEACTIVATION,
     FALLBACK_DEFAULTS,
     RESET_BUTTON_STOPS,
     RESUME_MOTION_STOPS,
@@ -177,33 +178,8 @@ QUEUED_FALLBACK = frozenset(
         "MoveLinVelWrf",
         "MovePose",
         "SetCheckpoint",
-        *(
-            setter
-            for setter in (
-                "SetAutoConf",
-                "SetAutoConfTurn",
-                "SetBlending",
-                "SetCartAcc",
-                "SetCartAngVel",
-                "SetCartLinVel",
-                "SetConf",
-                "SetConfTurn",
-                "SetJointAcc",
-                "SetJointVel",
-                "SetJointVelLimit",
-                "SetMoveDuration",
-                "SetMoveDurationCfg",
-                "SetMoveJumpApproachVel",
-                "SetMoveJumpHeight",
-                "SetMoveMode",
-                "SetPayload",
-                "SetTorqueLimits",
-                "SetTorqueLimitsCfg",
-                "SetTrf",
-                "SetVelTimeout",
-                "SetWrf",
-            )
-        ),
+        # the motion-command settings (§3.1.5) are queued like the moves they configure
+        *FALLBACK_DEACTIVATION,
         "SetOutputState",
         "SetVacuumPurgeDuration",
         "SetVacuumThreshold",
