@@ -240,8 +240,7 @@ class Runner:
 
         execution = self.execute(case, context)
         escaped = execution.error
-        if execution.timed_out:
-            self.session.drop()
+        if execution.timed_out:  # execute() has closed the case's channels and dropped the session
             budget = self.options.scaled(case.budget_s)
             reason = f"deadline exceeded: the case ran past its time budget of {budget:g} s"
             return self._result(case, Outcome.ERROR, started, mark, context, reason, detail=execution.detail)
