@@ -4,6 +4,12 @@ Measures the period between consecutive [2230] end-of-cycle messages as seen by 
 the default interval (0.015 s) and at 1 ms, with 1 and with 50 clients, and prints a table: mean period
 error (goal < 1 % at the default) and p99 jitter (|period - interval|, goal < 2 ms at the default).
 
+Reading the two jitter columns: "p99 jitter" is what the clients see (the emulator's schedule plus
+delivery and this process's own wake-ups); "p99 t jitter" comes from the [2230][t] timestamps, i.e. when
+the emulator's cycle actually ran. When both are close, the jitter is the emulator's (timer lateness,
+the machine's other load); when only the first is high, it is delivery or this client process. The
+floor of ~0.8 ms is the selector's 1 ms timeout resolution (epoll rounds the wait up to whole ms).
+
     python bench/monitoring_period.py [--seconds 3]
 """
 
