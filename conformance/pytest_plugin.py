@@ -21,6 +21,8 @@ from typing import Any
 import pytest
 
 from conformance.engine import (
+    Baseline,
+    BaselineError,
     Case,
     CaseResult,
     Outcome,
@@ -29,6 +31,7 @@ from conformance.engine import (
     RunOptions,
     RunRecord,
     Target,
+    load_baseline,
     velocity_percent,
 )
 
@@ -87,6 +90,12 @@ def pytest_configure(config: pytest.Config) -> None:
         velocity_percent(config.getoption("conformance_velocity"), emulated=True)
     except ValueError as error:
         raise pytest.UsageError(f"--conformance-velocity: {error}") from None
+    baseline_path = config.getoption("conformance_baseline")
+    if baseline_path:
+        try:
+            _state(config).baseline = load_baseline(Path(baseline_path))
+        except BaselineError as error:
+            raise pytest.UsageError(f"--conformance-baseline: {error}") from None
 
 
 def _suite_directory(config: pytest.Config) -> Path | None:
@@ -180,6 +189,8 @@ class _PluginState:
         self._specs: Any = None
         self._stack = contextlib.ExitStack()
         self._runner: Runner | None = None
+        #: Loaded (and refused with a usage error) in pytest_configure, before any item runs.
+        self.baseline: Baseline | None = None
         self.record: RunRecord | None = None
 
     @property
@@ -219,7 +230,7 @@ class _PluginState:
         )
 
     def _start(self) -> Runner:
-        from conformance.engine import TransportChannelFactory, load_baseline
+        from conformance.engine import TransportChannelFactory
 
         target = self._target()
         options = RunOptions(
@@ -229,13 +240,12 @@ class _PluginState:
             # validated in pytest_configure: cannot raise here
             velocity_percent=velocity_percent(self.config.getoption("conformance_velocity"), target.emulated),
         )
-        baseline_path = self.config.getoption("conformance_baseline")
         runner = Runner(
             specs=self.specs,
             target=target,
             options=options,
             factory=TransportChannelFactory(target),
-            baseline=load_baseline(Path(baseline_path)) if baseline_path else None,
+            baseline=self.baseline,
         )
         self.record = runner.new_record([])
         unreachable = runner.connect()

@@ -122,3 +122,23 @@ def test_a_velocity_outside_0_to_100_percent_is_a_usage_error_not_a_traceback(tm
     assert completed.returncode == 4, output  # pytest's exit code for a usage error
     assert "--conformance-velocity: the velocity must be in (0, 100] percent, not 500" in output
     assert "Traceback" not in output
+
+
+def test_an_unreadable_baseline_is_a_usage_error_not_a_traceback(tmp_path: Path) -> None:
+    baseline = tmp_path / "baseline.json"
+    baseline.write_text("{not json")
+    with FakeEndpoint() as endpoint:
+        completed = _run_pytest(tmp_path, endpoint.port, f"--conformance-baseline={baseline}")
+    output = completed.stdout + completed.stderr
+    assert completed.returncode == 4, output
+    assert "--conformance-baseline: baseline" in output and "is not JSON" in output
+    assert "Traceback" not in output
+
+
+def test_a_baseline_turns_a_known_deviation_into_an_xfail(tmp_path: Path) -> None:
+    baseline = tmp_path / "baseline.json"
+    baseline.write_text('[{"case": "CMD-GetStatusRobot-2"}]')
+    with FakeEndpoint() as endpoint:
+        completed = _run_pytest(tmp_path, endpoint.port, f"--conformance-baseline={baseline}")
+    output = completed.stdout + completed.stderr
+    assert "1 failed, 1 passed, 1 skipped, 1 xfailed" in output, output
