@@ -84,6 +84,15 @@ class Target:
     firmware: str | None = None
 
     @property
+    def is_emulator(self) -> bool:
+        """The bundled emulator, or a target with a stimulus port (only emulators have one, interfaces.md).
+
+        Such a target may be sent what a real robot must be spared (offline programs, reboots, a full
+        queue); motion still needs ``--allow-motion`` unless the target is the bundled emulator.
+        """
+        return self.emulated or self.stimulus_port is not None
+
+    @property
     def motion_allowed_by_default(self) -> bool:
         """Only the bundled emulator runs motion without ``--allow-motion``."""
         return self.emulated

@@ -181,7 +181,7 @@ def _reconnect(driver: Driver, deadline_s: float) -> None:
 def persistent_across_reboot(ctx: CaseContext) -> None:
     driver = Driver(ctx)
     specs = driver.specs
-    if not ctx.target.emulated and ctx.target.stimulus_port is None:
+    if not ctx.target.is_emulator:
         ctx.skip("RebootRobot restarts the robot: only on an emulator (a run with --stimulus-port)")
     persistent, persistent_section = rule(specs, "PROTO-PERSISTENT")
     boot, boot_section = rule(specs, "PROTO-DEFAULTS-BOOT")
@@ -321,7 +321,7 @@ def move_duration_too_short(driver: Driver, planner: MotionPlanner) -> None:
 
 def queue_full(driver: Driver, planner: MotionPlanner) -> None:
     ctx = driver.ctx
-    if not ctx.target.emulated and str(ctx.options.profile) not in FLOOD_PROFILES:
+    if not ctx.target.is_emulator and str(ctx.options.profile) not in FLOOD_PROFILES:
         ctx.skip("flooding the motion queue takes long on a robot: standard and thorough profiles only")
     requirement = "PROTO-QUEUE-FULL"
     code_1000, code_section = rule(driver.specs, "CODE-1000")
@@ -471,7 +471,7 @@ def simulated_module(ctx: CaseContext) -> None:
 
 # ---------------------------------------------------------------------------------- programs, variables
 def saving_errors(ctx: CaseContext) -> None:
-    if not ctx.target.emulated:
+    if not ctx.target.is_emulator:
         ctx.skip("StartSaving would overwrite an offline program on the robot")
     driver = Driver(ctx)
     driver.known_state(activated=False)
@@ -489,7 +489,7 @@ def saving_errors(ctx: CaseContext) -> None:
 
 
 def program_runs(ctx: CaseContext) -> None:
-    if not ctx.target.emulated:
+    if not ctx.target.is_emulator:
         ctx.skip("StartSaving and StartProgram would overwrite and run an offline program on the robot")
     driver = Driver(ctx)
     driver.known_state(activated=True)

@@ -131,9 +131,7 @@ def _skip_reason(specs: SpecSet, command: CommandSpec, ctx: CaseContext) -> str 
         return f"{command.name} closes or disables the TCP/IP link: the suite never sends it"
     if command.name == "RebootRobot":
         return "RebootRobot restarts the robot: the suite never sends it"
-    # Only emulators have a stimulus port (interfaces.md), so a target that names one is not a robot
-    # whose offline programs could be lost.
-    if command.name in PROGRAM_COMMANDS and not ctx.target.emulated and ctx.target.stimulus_port is None:
+    if command.name in PROGRAM_COMMANDS and not ctx.target.is_emulator:
         return f"{command.name} would overwrite or run an offline program on the robot"
     return None
 

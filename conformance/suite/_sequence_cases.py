@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
@@ -33,7 +34,7 @@ from conformance.transport import (
 
 if TYPE_CHECKING:
     from conformance.engine import Case, CaseContext
-    from conformance.spec import SequenceSpec, SpecSet, Step
+    from conformance.spec import ExpectedMessage, SequenceSpec, SpecSet, Step
 
 #: How long a step may take to produce its messages (a reboot or a connection-drop detection is slow).
 STEP_WAIT_S = 10.0
@@ -142,9 +143,14 @@ def _run_step(
     label: str,
     judged: bool,
     previous: Marks | None = None,
+    deferred: list[_DeferredOptional] | None = None,
 ) -> Marks:
     """Run one step; returns where it started. A step that only waits continues the previous window:
-    what it waits for may already have come while the previous step's messages were awaited."""
+    what it waits for may already have come while the previous step's messages were awaited.
+
+    The optional messages of a stimulus step are judged at the end of the sequence (``deferred``): a
+    robot's reaction to a physical signal has no barrier, so only its later events bound the window.
+    """
     start = previous if previous is not None and not step.stimulus and not step.send else observer.marks()
     if step.stimulus:
         stimulate(driver, step.stimulus)
@@ -172,10 +178,14 @@ def _run_step(
         if step.send and any(m.optional for m in expectation.messages):
             _barrier(driver)
         messages = observer.observed(start, port)
+        expected = expectation.messages
+        if judged and step.stimulus and deferred is not None and any(m.optional for m in expected):
+            deferred.append(_DeferredOptional(tuple(m for m in expected if m.optional), label, start, port))
+            expected = tuple(m for m in expected if not m.optional)
         if judged:
             driver.judge(
                 sequence_step_conformance,
-                expectation.messages,
+                expected,
                 messages_of(messages),
                 expectation.any_order,
                 sequence.id,
@@ -212,6 +222,31 @@ def _run_step(
                 )
             )
     return start
+
+
+@dataclass(frozen=True)
+class _DeferredOptional:
+    """Optional messages of a stimulus step, judged once the sequence's later steps have happened."""
+
+    messages: tuple[ExpectedMessage, ...]
+    label: str
+    start: Marks
+    port: str | None
+
+
+def _judge_deferred(
+    driver: Driver, observer: _Observer, sequence: SequenceSpec, deferred: list[_DeferredOptional]
+) -> None:
+    for item in deferred:
+        driver.judge(
+            sequence_step_conformance,
+            item.messages,
+            messages_of(observer.observed(item.start, item.port)),
+            True,
+            sequence.id,
+            sequence.section,
+            item.label,
+        )
 
 
 def _barrier(driver: Driver) -> None:
@@ -258,10 +293,13 @@ def sequence_case(specs: SpecSet, sequence: SequenceSpec) -> Case:
             for index, step in enumerate(sequence.setup, start=1):
                 _run_step(driver, observer, sequence, step, f"setup {_describe(step, index)}", judged=False)
             marks: Marks | None = None
+            deferred: list[_DeferredOptional] = []
             for index, step in enumerate(sequence.steps, start=1):
                 if step.stimulus:
                     asserted.append(step.stimulus)
-                marks = _run_step(driver, observer, sequence, step, _describe(step, index), True, marks)
+                label = _describe(step, index)
+                marks = _run_step(driver, observer, sequence, step, label, True, marks, deferred)
+            _judge_deferred(driver, observer, sequence, deferred)
         finally:
             _recover(driver, observer, sequence, asserted)
 
