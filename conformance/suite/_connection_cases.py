@@ -148,6 +148,9 @@ def second_control_case(specs: SpecSet) -> Case:
         driver = Driver(ctx)
         ctx.release_control()
         first = ctx.open_control()
+        # The first connection works before the attempt: a failure afterwards is then the endpoint's
+        # answer to the second connection, not a link that was already broken (an error, not a deviation).
+        driver.exchange("GetStatusRobot()", channel=first)
         mark = ctx.recorder.mark()
         second = _raw_control(driver)
         try:
@@ -166,18 +169,26 @@ def second_control_case(specs: SpecSet) -> Case:
         try:
             answer = driver.exchange("GetStatusRobot()", channel=first).message
             observed = str(answer) if answer is not None else "no reply"
-        except LinkError as error:  # the endpoint stopped answering or closed it: that is the observation
+        except LinkError as error:
             answer, observed = None, f"no reply ({error})"
-        if answer is None or answer.code != 2007:
-            driver.report(
-                Deviation(
-                    single,
-                    single_section,
-                    "the first control connection keeps working",
-                    observed,
-                    "the first control connection stopped answering after a second one was attempted",
-                )
+        if answer is not None and answer.code == 2007:
+            return
+        if not first.closed:
+            # Silent rather than closed: blame the endpoint only if it is still there for a new client.
+            first.close()
+            probe = _raw_control(driver)
+            if _first_message(probe, driver.wait_s(FIRST_MESSAGE_WAIT_S)) is None:
+                raise LinkError(f"the endpoint stopped answering altogether ({observed})")
+            probe.close()
+        driver.report(
+            Deviation(
+                single,
+                single_section,
+                "the first control connection keeps working",
+                observed,
+                "the first control connection stopped answering after a second one was attempted",
             )
+        )
 
     return make_case(
         specs,

@@ -1,7 +1,9 @@
-"""Behaviour the manual leaves open is recorded as informational, never as a deviation (interfaces.md)."""
+"""Open behaviour is informational and a vanished endpoint is an error: neither is a deviation."""
 
 from __future__ import annotations
 
+from conformance.emulator import Emulator
+from conformance.emulator._server import ControlConnection
 from conformance.engine import Outcome
 from mutants.harness import run_cases
 
@@ -19,3 +21,22 @@ def test_open_rules_are_informational_and_record_what_the_emulator_did() -> None
     assert numbers.outcome is Outcome.INFORMATIONAL, verdicts.describe()
     assert "1e2 -> [2015]" in numbers.notes[0].observed
     assert verdicts.deviations() == []
+
+
+class VanishesOnSecondControl(Emulator):
+    """Stops listening and goes silent (without closing) when a second control client comes: a dead
+    link or a crashed endpoint, which the suite cannot tell from a robot that misbehaves on purpose."""
+
+    def refuse_control_connection(self, connection: ControlConnection) -> None:
+        for server in self._servers:
+            server.close()
+        connection.close()
+        if self.control is not None:
+            self.control.transport.pause_reading()  # the first connection stays open but goes deaf
+
+
+def test_an_endpoint_that_vanishes_is_an_error_of_the_link_not_a_deviation() -> None:
+    verdicts = run_cases(["PROTO-CONTROL-SECOND-REFUSED"], emulator_class=VanishesOnSecondControl)
+    (result,) = verdicts.results
+    assert result.outcome is Outcome.ERROR, verdicts.describe()
+    assert not any(d.requirement == "PROTO-CONTROL-SINGLE" for d in result.deviations)
