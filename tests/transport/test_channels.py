@@ -129,14 +129,18 @@ def test_a_reset_connection_is_a_link_error(endpoint: Callable[[Script], int]) -
         conn.sendall(b"[3000][x]\x00")
         conn.setsockopt(socket.SOL_SOCKET, socket.SO_LINGER, struct.pack("ii", 1, 0))
 
-    recorder = Recorder()
     port = endpoint(banner_then_reset)
-    channel = ControlChannel.connect("127.0.0.1", port, recorder, timeout=2)
-    assert channel.closed_by_peer(timeout=2)
-    with pytest.raises(LinkError):
-        channel.send(Command("GetStatusRobot"))
-        channel.wait_for({2007}, timeout=2)
-    channel.close()
+    # The reset may already reach the connect (loopback is fast): wherever it lands, it is a link error,
+    # and never a deadline that ran out.
+    with pytest.raises(LinkError) as raised:
+        channel = ControlChannel.connect("127.0.0.1", port, Recorder(), timeout=2)
+        try:
+            assert channel.closed_by_peer(timeout=2)
+            channel.send(Command("GetStatusRobot"))
+            channel.wait_for({2007}, timeout=2)
+        finally:
+            channel.close()
+    assert not isinstance(raised.value, DeadlineExceeded)
 
 
 def test_a_silent_endpoint_fails_the_banner_within_the_deadline(endpoint: Callable[[Script], int]) -> None:
