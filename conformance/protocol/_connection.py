@@ -121,10 +121,15 @@ class _StreamConnection(Generic[_Event]):
         raise NotImplementedError
 
 
+#: Robot messages are short (the longest documented payload has a dozen numbers); a frame this long
+#: without NUL is a broken or hostile endpoint, reported instead of buffered without end.
+DEFAULT_MAX_MESSAGE_LENGTH = 65536
+
+
 class ClientConnection(_StreamConnection[MessageReceived | MalformedMessage]):
     """Client side: commands out, robot messages in (robot messages are NUL-separated, §3.2.3)."""
 
-    def __init__(self, max_frame_length: int | None = None) -> None:
+    def __init__(self, max_frame_length: int | None = DEFAULT_MAX_MESSAGE_LENGTH) -> None:
         super().__init__(FrameDecoder(max_length=max_frame_length, accept_eol=False))
 
     def send_command(self, cmd: Command, terminator: bytes = b"\x00") -> bytes:

@@ -204,3 +204,14 @@ def test_formatted_values_decode_back_within_their_precision(
     for value, back in zip(joints, decoded.values[1:], strict=True):
         assert isinstance(back, float)
         assert abs(back - value) <= 0.5 * 10**-decimals + 1e-9 * max(1.0, abs(value))
+
+
+def test_client_connection_bounds_a_frame_without_nul_by_default() -> None:
+    connection = ClientConnection()
+    connection.receive_data(b"[2000][" + b"x" * 70_000)
+    events = drain(connection)
+    assert len(events) == 1 and isinstance(events[0], MalformedMessage)
+    assert rules(events[0].issues) == {IssueRule.FRAME_TOO_LONG}
+    connection.receive_data(b"]\x00[2007][1]\x00")
+    (after,) = drain(connection)
+    assert isinstance(after, MessageReceived) and after.message.code == 2007
