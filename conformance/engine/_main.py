@@ -18,7 +18,7 @@ from conformance.engine._baseline import Baseline, BaselineError, load_baseline
 from conformance.engine._case import Case, Outcome, SuiteError
 from conformance.engine._channels import DryChannelFactory, DryLog, TransportChannelFactory, describe_error
 from conformance.engine._options import Profile, RunOptions, Target, velocity_percent
-from conformance.engine._runner import EXIT_ERROR, EXIT_OK, Runner
+from conformance.engine._runner import EXIT_ERROR, EXIT_OK, Runner, RunRecord
 from conformance.engine._select import SelectionError, select_cases
 
 if TYPE_CHECKING:
@@ -106,7 +106,30 @@ def run_main(
         return _live_run(args, loaded, selected, baseline, stdout, stderr)
     except UsageError as error:
         stderr.write(f"{PROG}: error: {error}\n")
+        if not (getattr(args, "list", False) or getattr(args, "dry_run", False)):
+            _write_error_report(args, str(error), stderr)
         return EXIT_ERROR
+
+
+def _write_error_report(args: argparse.Namespace, message: str, err: TextIO) -> None:
+    """A run refused before it started (specs that do not load, a baseline that does not read, a
+    selection of nothing) still leaves report.json, junit.xml and capture.pcap saying why, so a CI job
+    that collects them finds the error instead of nothing."""
+    from conformance.reporting import ReportWriter
+    from conformance.transcript import Recorder
+
+    report_dir = Path(getattr(args, "report_dir", None) or "conformance-report")
+    if getattr(args, "target", None) is None:
+        target = Target("127.0.0.1", 0, 0, stimulus_port=None, emulated=True)
+    else:
+        target = _target_from_args(args)
+    record = RunRecord(specs=None, target=target, options=RunOptions(), recorder=Recorder())
+    record.error = message
+    record.finished_monotonic = record.started_monotonic
+    try:
+        ReportWriter(report_dir).write(record, final=True)
+    except OSError as error:  # the report directory itself is the problem: the one line above says so
+        err.write(f"{PROG}: report not written to {report_dir}: {error.strerror or error}\n")
 
 
 def _print_list(cases: Sequence[Case], out: TextIO) -> None:

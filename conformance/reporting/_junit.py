@@ -38,14 +38,17 @@ def _classname(result: CaseResult) -> str:
 
 def build_junit(record: RunRecord) -> ElementTree.ElementTree[ElementTree.Element]:
     counts = record.counts()
+    # A run refused before any case (specs that do not load, …) is one errored test, so that a CI job
+    # reading junit.xml fails on it instead of seeing an empty, green suite.
+    refused = record.error is not None and not record.results
     suites = ElementTree.Element("testsuites", name="meca-conformance")
     suite = ElementTree.SubElement(
         suites,
         "testsuite",
         name="meca-conformance",
-        tests=str(len(record.results)),
+        tests=str(len(record.results) + refused),
         failures=str(counts[Outcome.DEVIATION]),
-        errors=str(counts[Outcome.ERROR]),
+        errors=str(counts[Outcome.ERROR] + refused),
         skipped=str(counts[Outcome.SKIPPED]),
         time=f"{record.duration_s:.3f}",
         timestamp=record.started_at.isoformat(timespec="seconds"),
@@ -80,6 +83,11 @@ def build_junit(record: RunRecord) -> ElementTree.ElementTree[ElementTree.Elemen
             ElementTree.SubElement(case, "skipped", message=result.reason)
         elif result.outcome in (Outcome.INFORMATIONAL, Outcome.EXPECTED_DEVIATION):
             ElementTree.SubElement(case, "system-out").text = f"{result.outcome.value}\n{text}"
+    if refused:
+        run = ElementTree.SubElement(
+            suite, "testcase", classname="meca-conformance", name="run", time="0.000"
+        )
+        ElementTree.SubElement(run, "error", type="error", message=record.error).text = record.error
     if record.error is not None:
         ElementTree.SubElement(suite, "system-err").text = record.error
     ElementTree.indent(suites)

@@ -340,3 +340,27 @@ def test_a_case_can_open_a_control_connection_without_waiting_for_the_banner(tmp
         cases = CaseSet([case("PROTO-BANNER", first_message)])
         assert run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases) == 0
     assert seen == [3000]
+
+
+def test_specs_that_do_not_load_exit_2_and_still_leave_a_report_saying_why(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import shutil
+    from xml.etree import ElementTree
+
+    from conformance.spec import default_specs_dir
+
+    broken = tmp_path / "specs"
+    shutil.copytree(default_specs_dir(), broken)
+    with (broken / "codes.yaml").open("a", encoding="utf-8") as codes:
+        codes.write("codes: [ {code: x\n")
+    report_dir = tmp_path / "report"
+    assert run_main(run_args(report_dir, specs=broken)) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "the specs do not load" in err and "Traceback" not in err
+    report = json.loads((report_dir / "report.json").read_text())
+    assert "yaml-syntax" in report["error"]
+    assert report["suite"]["exit_code"] == 2
+    suite = ElementTree.parse(report_dir / "junit.xml").getroot().find("testsuite")
+    assert suite is not None and suite.get("errors") == "1" and suite.get("tests") == "1"
+    assert (report_dir / "capture.pcap").exists()
