@@ -348,6 +348,9 @@ def test_specs_that_do_not_load_exit_2_and_still_leave_a_report_saying_why(
     import shutil
     from xml.etree import ElementTree
 
+    import jsonschema
+
+    from conformance.reporting import report_schema
     from conformance.spec import default_specs_dir
 
     broken = tmp_path / "specs"
@@ -359,6 +362,7 @@ def test_specs_that_do_not_load_exit_2_and_still_leave_a_report_saying_why(
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "the specs do not load" in err and "Traceback" not in err
     report = json.loads((report_dir / "report.json").read_text())
+    jsonschema.validate(report, report_schema())
     assert "yaml-syntax" in report["error"]
     assert report["suite"]["exit_code"] == 2
     suite = ElementTree.parse(report_dir / "junit.xml").getroot().find("testsuite")
