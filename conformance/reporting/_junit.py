@@ -83,12 +83,12 @@ def build_junit(record: RunRecord) -> ElementTree.ElementTree[ElementTree.Elemen
             ElementTree.SubElement(case, "skipped", message=result.reason)
         elif result.outcome in (Outcome.INFORMATIONAL, Outcome.EXPECTED_DEVIATION):
             ElementTree.SubElement(case, "system-out").text = f"{result.outcome.value}\n{text}"
-    if refused:
-        run = ElementTree.SubElement(
-            suite, "testcase", classname="meca-conformance", name="run", time="0.000"
-        )
-        ElementTree.SubElement(run, "error", type="error", message=record.error).text = record.error
     if record.error is not None:
+        if refused:
+            run = ElementTree.SubElement(
+                suite, "testcase", classname="meca-conformance", name="run", time="0.000"
+            )
+            ElementTree.SubElement(run, "error", type="error", message=record.error).text = record.error
         ElementTree.SubElement(suite, "system-err").text = record.error
     ElementTree.indent(suites)
     return ElementTree.ElementTree(suites)
