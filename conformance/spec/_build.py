@@ -131,12 +131,6 @@ def build_arg(data: Mapping[str, Any]) -> ArgSpec:
     )
 
 
-def _profile_by(data: Any) -> Mapping[str, str] | None:
-    if not data:
-        return None
-    return MappingProxyType({str(value): str(key) for value, key in data["keys"].items()})
-
-
 def build_command(data: Mapping[str, Any]) -> CommandSpec:
     return CommandSpec(
         name=str(data["name"]),

@@ -14,7 +14,6 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from conformance.protocol import split_fields
-from conformance.suite._extras import arg_extra, command_extra
 
 if TYPE_CHECKING:
     from conformance.spec import ArgSpec, CommandSpec, SpecSet
@@ -44,9 +43,9 @@ def number_text(value: float) -> str:
 
 def example_args(specs: SpecSet, command: CommandSpec) -> list[str] | None:
     """The arguments of the spec's ``example`` invocation (None when it gives none)."""
-    example = command_extra(specs, command, "example")
-    if not isinstance(example, str) or "(" not in example or not example.rstrip().endswith(")"):
-        return None if not isinstance(example, str) else ([] if "(" not in example else None)
+    example = command.example
+    if example is None or "(" not in example or not example.rstrip().endswith(")"):
+        return None if example is None else ([] if "(" not in example else None)
     inner = example[example.index("(") + 1 : example.rstrip().rindex(")")]
     return [] if inner.strip() == "" else [part.strip() for part in split_fields(inner)]
 
@@ -97,7 +96,7 @@ def wrong_arity(specs: SpecSet, command: CommandSpec, args: Sequence[str]) -> li
     """
     if command.variadic:
         return None
-    accepted = {int(n) for n in command_extra(specs, command, "accepts_arity", ()) or ()}
+    accepted = set(command.accepts_arity)
     accepted.add(len(command.args))
     accepted.add(len([arg for arg in command.args if not arg.optional]))
     count = max(accepted) + 1
@@ -115,14 +114,15 @@ def _delta(low: float, high: float, integer: bool) -> float:
     return float(f"{step:.3g}")
 
 
-def _in(value: float, accepted: Any) -> bool:
-    if isinstance(accepted, Mapping):
-        low = accepted.get("min")
-        high = accepted.get("max")
-        return (low is None or value >= float(low)) and (high is None or value <= float(high))
-    if isinstance(accepted, Sequence) and not isinstance(accepted, str):
-        return any(_same(value, item) for item in accepted)
-    return False
+def _in(value: float, accepted: Sequence[int | float | str]) -> bool:
+    """Whether ``value`` is one of the ``also_accepts`` values."""
+    return any(_same(value, item) for item in accepted)
+
+
+def _in_range(value: float, may: tuple[float | None, float | None]) -> bool:
+    """Whether ``value`` lies in the ``may_accept`` range (min, max), either bound absent."""
+    low, high = may
+    return (low is None or value >= low) and (high is None or value <= high)
 
 
 def _same(value: float, item: Any) -> bool:
@@ -136,19 +136,16 @@ def invalid_values(specs: SpecSet, command: CommandSpec) -> list[InvalidValue]:
     """Boundary-outside values for each argument with a documented range or value set."""
     result: list[InvalidValue] = []
     for index, arg in enumerate(command.args):
-        if arg_extra(specs, command, index, "profile_by") is not None:
+        if arg.profile_by is not None:
             continue  # the range depends on another argument (SetJointLimits): not generated
         joint = bool(arg.profile and arg.profile.startswith("joints."))
         if joint and (command.category == "motion" or command.execution == "queued"):
             continue  # never a motion target outside the joint envelope
-        also = arg_extra(specs, command, index, "also_accepts", ()) or ()
-        may = arg_extra(specs, command, index, "may_accept")
         for value, why in _outside(arg, specs):
-            if _in(value, also) or (may is not None and _in(value, may)):
-                bumped = _beyond(value, may, arg) if may is not None else None
-                if bumped is None or _in(bumped, also):
-                    continue
-                value = bumped
+            if _in(value, arg.also_accepts):
+                continue  # an in-band special value (e.g. 0 = cancel), not out of range
+            if arg.may_accept is not None and _in_range(value, arg.may_accept):
+                continue  # a robot may accept it (may_accept): no verdict either way
             result.append(InvalidValue(index, number_text(value), why, joint))
     return result
 
@@ -174,17 +171,3 @@ def _outside(arg: ArgSpec, specs: SpecSet) -> list[tuple[float, str]]:
         step = _delta(low, high if high is not None else low + 100, integer)
         values.append((low - step, f"below {arg.name} min {number_text(low)}"))
     return values
-
-
-def _beyond(value: float, may: Any, arg: ArgSpec) -> float | None:
-    """Past a ``may_accept`` range on the side ``value`` lies."""
-    if not isinstance(may, Mapping):
-        return None
-    step = 1.0 if arg.type in ("int", "code") else 0.5
-    high = may.get("max")
-    low = may.get("min")
-    if high is not None and low is not None and value >= float(low):
-        return float(high) + step
-    if low is not None and (high is None or value <= float(high)):
-        return float(low) - step
-    return None

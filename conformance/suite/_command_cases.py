@@ -30,7 +30,6 @@ from conformance.suite._arguments import (
 from conformance.suite._cases import make_case
 from conformance.suite._driver import Driver, Exchange
 from conformance.suite._errors import enter_error_mode, leave_error_mode
-from conformance.suite._extras import command_extra, is_disruptive, open_keys
 from conformance.suite._motion_plan import CARTESIAN_MOVES, MotionPlanner
 
 if TYPE_CHECKING:
@@ -127,7 +126,7 @@ def _state_for(command: CommandSpec) -> bool | None:
 
 
 def _skip_reason(specs: SpecSet, command: CommandSpec, ctx: CaseContext) -> str | None:
-    if is_disruptive(specs, command):
+    if command.disruptive:
         return f"{command.name} closes or disables the TCP/IP link: the suite never sends it"
     if command.name == "RebootRobot":
         return "RebootRobot restarts the robot: the suite never sends it"
@@ -253,15 +252,13 @@ def _read_back(driver: Driver, command: CommandSpec, args: Sequence[str]) -> lis
 
 
 def _replies_by_arg(specs: SpecSet, command: CommandSpec, args: Sequence[str]) -> set[int] | None:
-    table = command_extra(specs, command, "replies_by_arg")
-    if not isinstance(table, dict):
-        return None
+    table = command.replies_by_arg
     for index, arg in enumerate(command.args):
         mapping = table.get(arg.name)
-        if isinstance(mapping, dict) and index < len(args):
+        if mapping is not None and index < len(args):
             codes = mapping.get(str(args[index]).strip())
             if codes is not None:
-                return {int(code) for code in codes}
+                return set(codes)
     return None
 
 
@@ -279,7 +276,7 @@ def _judge_reply(driver: Driver, command: CommandSpec, exchange: Exchange, args:
                 f"{command.name} was not answered",
                 exchange.transcript,
             )
-            if "replies" in open_keys(specs, command):
+            if "replies" in command.open_keys:
                 driver.report(Note(command.id, command.section, "no reply", finding.message))
             else:
                 driver.report(finding)

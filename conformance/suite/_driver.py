@@ -26,7 +26,6 @@ from conformance.checks import (
 )
 from conformance.engine import SuiteError
 from conformance.protocol import RobotMessage
-from conformance.suite._extras import is_open
 from conformance.transcript import TranscriptEntry
 from conformance.transport import DeadlineExceeded, ReceivedMessage
 
@@ -161,7 +160,7 @@ class Driver:
         if not isinstance(finding, Deviation) or not finding.requirement.startswith("CMD-"):
             return finding
         command = self.specs.commands.get(finding.requirement[4:].split("/", 1)[0])
-        if command is None or not is_open(self.specs, command):
+        if command is None or not command.open:
             return finding
         return Note(
             finding.requirement,

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import dataclasses
 from pathlib import Path
+from typing import Any
 
 import pytest
 
 from conformance.protocol import FieldType, PayloadSpec, decode_payload
 from conformance.spec import SpecSet, command_name_of, load_specs
-from spec.spec_tree import BASELINE
+from spec.spec_tree import BASELINE, SpecTree
 
 
 def test_model_objects_are_frozen(baseline_specs: SpecSet) -> None:
@@ -133,3 +134,97 @@ def test_load_specs_gives_the_same_spec_set_while_the_files_are_unchanged(tmp_pa
     )
     changed = load_specs(tmp_path / "specs")
     assert changed is not first and changed.codes[2000].payload.text == "Motors on."
+
+
+def _extended_tree(tmp_path: Path) -> tuple[SpecTree, dict[str, Any]]:
+    """A baseline copy whose SetJointVel entry carries every extension key the suite reads."""
+    tree = SpecTree(BASELINE, tmp_path / "specs")
+    entry = tree.first("commands.yaml", "commands", lambda item: item["name"] == "SetJointVel")
+    entry.update(
+        example="SetJointVel(50)",
+        disruptive=True,
+        open=True,
+        open_keys=["replies", "requires"],
+        emits=[2007],
+        replies_by_arg={"p": {"50": [2152], "100": [2152, 2007]}},
+        accepts_arity=[0, 2],
+        arity_reading="a robot may take no argument",
+        source="mecademicpy",
+    )
+    entry["args"][0].update(range_error=1007, also_accepts=[0, "auto"], may_accept={"min": 100, "max": 150})
+    return tree, entry
+
+
+def test_command_extension_keys_in_the_yaml_appear_typed_on_the_model(tmp_path: Path) -> None:
+    tree, _ = _extended_tree(tmp_path)
+    tree.flush()
+    command = load_specs(tree.root).commands["SetJointVel"]
+    assert command.example == "SetJointVel(50)"
+    assert command.disruptive is True and command.open is True
+    assert command.open_keys == ("replies", "requires")
+    assert command.emits == (2007,)
+    assert command.accepts_arity == (0, 2) and command.arity_reading == "a robot may take no argument"
+    assert command.source == "mecademicpy"
+    assert {arg: dict(by_value) for arg, by_value in command.replies_by_arg.items()} == {
+        "p": {"50": (2152,), "100": (2152, 2007)}
+    }
+    with pytest.raises(TypeError):
+        command.replies_by_arg["p"]["0"] = (2152,)  # type: ignore[index]
+
+
+def test_argument_extension_keys_in_the_yaml_appear_typed_on_the_model(tmp_path: Path) -> None:
+    tree, _ = _extended_tree(tmp_path)
+    tree.flush()
+    arg = load_specs(tree.root).commands["SetJointVel"].args[0]
+    assert arg.range_error == 1007
+    assert arg.also_accepts == (0, "auto")
+    assert arg.may_accept == (100.0, 150.0)
+
+
+def test_extension_keys_left_out_take_their_typed_defaults(baseline_specs: SpecSet) -> None:
+    command = baseline_specs.commands["SetTrf"]
+    assert (command.example, command.disruptive, command.open, command.source) == (None, False, False, None)
+    assert (command.open_keys, command.emits, command.accepts_arity) == ((), (), ())
+    assert dict(command.replies_by_arg) == {}
+    arg = command.args[0]
+    assert (arg.range_error, arg.also_accepts, arg.may_accept, arg.profile_by) == (None, (), None, None)
+
+
+@pytest.mark.parametrize(
+    ("key", "value"),
+    [
+        ("example", 12),
+        ("disruptive", "yes"),
+        ("open", 1),
+        ("open_keys", "replies"),
+        ("emits", ["2007"]),
+        ("replies_by_arg", {"p": {"50": 2152}}),
+        ("accepts_arity", [-1]),
+        ("source", "somewhere"),
+    ],
+)
+def test_a_command_extension_key_of_the_wrong_type_is_refused_by_the_schema(
+    tmp_path: Path, key: str, value: object
+) -> None:
+    tree, entry = _extended_tree(tmp_path)
+    entry[key] = value
+    problem = tree.assert_rejected("commands.yaml", entry["id"], "schema")
+    assert key in problem.message
+
+
+@pytest.mark.parametrize(
+    ("key", "value"),
+    [
+        ("range_error", "1007"),
+        ("also_accepts", 0),
+        ("may_accept", [100, 150]),
+        ("profile_by", {"arg": "n"}),
+    ],
+)
+def test_an_argument_extension_key_of_the_wrong_type_is_refused_by_the_schema(
+    tmp_path: Path, key: str, value: object
+) -> None:
+    tree, entry = _extended_tree(tmp_path)
+    entry["args"][0][key] = value
+    problem = tree.assert_rejected("commands.yaml", entry["id"], "schema")
+    assert key in problem.message
