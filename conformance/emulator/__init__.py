@@ -43,9 +43,13 @@ second control connection                      ``Emulator.admit_control_connecti
 Emulator choices where the sources are silent (each noted at its code): the power-on state has no
 pending reboot stop (3083 = 0; the ``reboot`` stimulus leaves it at 2); blending is not modelled; a
 stop decelerates instantly; ``hs`` follows ``as``; commands on the monitoring port are ignored.
+
+The specs are the single source of every command fact (execution, persistence, preconditions, arguments,
+defaults, replies): when they do not load, ``Emulator``/``EmulatorThread`` raise :class:`SpecsNotLoaded`
+and ``meca-conformance emulate`` prints one line and exits 2; there is no built-in copy to fall back on.
 """
 
-from conformance.emulator._catalog import Catalog, CommandRule, load_catalog
+from conformance.emulator._catalog import Catalog, CommandRule, SpecsNotLoaded, load_catalog
 from conformance.emulator._config import DEFAULT_FIRMWARE, EmulatorConfig
 from conformance.emulator._handlers import Robot
 from conformance.emulator._kinematics import Kinematics, Pose, ScaraGeometry
@@ -73,6 +77,7 @@ __all__ = [
     "Robot",
     "RobotCore",
     "ScaraGeometry",
+    "SpecsNotLoaded",
     "StimulusHandler",
     "emulate_main",
     "load_catalog",

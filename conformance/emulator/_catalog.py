@@ -1,20 +1,22 @@
 """What the emulator takes from the spec files: data, never behaviour (architecture.md).
 
-The emulator reads argument counts and ranges, reply codes, defaults, persistence classes, code texts
-and the robot profile from ``conformance.spec.load_specs()``; every rule about *what happens* is written
-in this package. The spec model is read through attribute access only (``_attr``), so a spec that lacks
-an optional key — or a missing spec directory during development — leaves the built-in fallbacks in
-force instead of breaking the emulator.
+The emulator reads argument counts and ranges, reply codes, defaults, persistence classes, execution
+(queued or not), preconditions (``requires``), code texts and the robot profile from
+``conformance.spec.load_specs()``; every rule about *what happens* is written in this package. The specs
+are the single source of those facts: the emulator keeps no copy of commands.yaml, so a spec directory
+that does not load stops it (:class:`SpecsNotLoaded`) instead of serving built-in lists that could drift
+from the suite's. The spec model is read through attribute access only (``_attr``); the few defaults
+below cover optional keys of the robot profile and protocol.yaml, each citing the manual.
 """
 
 from __future__ import annotations
 
-import importlib
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from conformance.emulator._kinematics import JointLimits, JointVector, ScaraGeometry
+from conformance.spec import SpecError, load_specs
 
 #: Used when specs/protocol.yaml gives no framing.max_command_length (Table 1, 3003: not stated).
 DEFAULT_MAX_COMMAND_LENGTH = 4096
@@ -109,7 +111,7 @@ class SettingRange:
 
 @dataclass
 class Catalog:
-    """Spec data as plain values, with built-in fallbacks."""
+    """Spec data as plain values (built by :func:`build_catalog` from a loaded ``SpecSet``)."""
 
     commands: dict[str, CommandRule] = field(default_factory=dict)
     code_texts: dict[int, str] = field(default_factory=dict)
@@ -123,7 +125,6 @@ class Catalog:
     queue_capacity: int = DEFAULT_QUEUE_CAPACITY
     periodic_codes: tuple[int, ...] = DEFAULT_PERIODIC_CODES
     product_type: str = "MCS500"
-    spec_error: str | None = None
     _folded: dict[str, str] = field(default_factory=dict)
 
     def lookup(self, name: str) -> CommandRule | None:
@@ -398,21 +399,26 @@ def build_catalog(specs: object) -> Catalog:
     return catalog
 
 
+class SpecsNotLoaded(Exception):
+    """The spec directory does not load; the emulator has no built-in copy of it to fall back on.
+
+    ``str()`` is the one line the CLI prints after ``meca-conformance: error: ``:
+    ``the specs do not load: <file>: <entry>: <rule>: <message>`` (the first problem found).
+    """
+
+    def __init__(self, detail: str, problems: tuple[object, ...] = ()) -> None:
+        self.detail = detail
+        self.problems = problems
+        super().__init__(f"the specs do not load: {detail}")
+
+
 def load_catalog(specs_dir: Path | None) -> Catalog:
-    """Load the specs through ``conformance.spec``; on any failure fall back to the built-in data."""
+    """Load the specs through ``conformance.spec``; raise :class:`SpecsNotLoaded` when they do not load."""
     try:
-        spec_module = importlib.import_module("conformance.spec")
-        specs = spec_module.load_specs(specs_dir)
-    except Exception as error:  # the emulator must start even while specs/ is incomplete
-        message = f"{type(error).__name__}: {error}"
-        try:
-            # Lint problems (not a broken file) still leave usable data: take it, and say so.
-            directory = specs_dir if specs_dir is not None else spec_module.default_specs_dir()
-            inspection = spec_module.inspect_specs(Path(directory))
-            partial = inspection.specs
-        except Exception:
-            partial = None
-        catalog = build_catalog(partial) if partial is not None else Catalog()
-        catalog.spec_error = message
-        return catalog
+        specs = load_specs(specs_dir)
+    except SpecError as error:
+        raise SpecsNotLoaded(str(error), error.problems) from error
+    except OSError as error:  # e.g. an unreadable file: no Problem to name, so name the path
+        where = error.filename if error.filename is not None else specs_dir
+        raise SpecsNotLoaded(f"{where}: -: file-missing: {error.strerror or error}") from error
     return build_catalog(specs)

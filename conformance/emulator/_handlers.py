@@ -28,8 +28,6 @@ from conformance.emulator._motion import (
     shortest_rotation,
 )
 from conformance.emulator._robot import (
-    FALLBACK_DEACTIVATION,
-    FALLBACK_DEFAULTS,
     RESET_BUTTON_STOPS,
     RESUME_MOTION_STOPS,
     SAFETY_CODES,
@@ -113,127 +111,6 @@ SETTER_REPLIES: dict[str, tuple[int, int | None]] = {
     "EnableEtherNetIp": (2085, None),
     "EnableProfinet": (2085, None),
 }
-#: Data requests that need an activated robot (facts §2.4–2.5, precondition ACT), when the spec is silent.
-ACTIVATED_ONLY = frozenset(
-    {
-        "GetAutoConf",
-        "GetAutoConfTurn",
-        "GetBlending",
-        "GetCartAcc",
-        "GetCartAngVel",
-        "GetCartLinVel",
-        "GetConf",
-        "GetConfTurn",
-        "GetJointAcc",
-        "GetJointVel",
-        "GetJointVelLimit",
-        "GetModelJointLimits",
-        "GetMoveDuration",
-        "GetMoveDurationCfg",
-        "GetMoveJumpApproachVel",
-        "GetMoveJumpHeight",
-        "GetMoveMode",
-        "GetPayload",
-        "GetTorqueLimits",
-        "GetTorqueLimitsCfg",
-        "GetTrf",
-        "GetVelTimeout",
-        "GetWrf",
-        "GetCmdPendingCount",
-        "ClearMotion",
-        "PauseMotion",
-        "ResumeMotion",
-        "StartProgram",
-    }
-)
-#: Commands allowed only while deactivated (facts §0 DEACT; Table 1: 1026).
-DEACTIVATED_ONLY = frozenset(
-    {
-        "SetCalibrationCfg",
-        "SetJointLimits",
-        "SetJointLimitsCfg",
-        "SetNetworkOptions",
-        "SetPStop2Cfg",
-        "SetRobotName",
-        "SetSimModeCfg",
-        "SetCollisionCfg",
-        "SetToolSphere",
-        "SetWorkZoneCfg",
-        "SetWorkZoneLimits",
-        "RebootRobot",
-    }
-)
-#: Queued commands when commands.yaml is silent (MC chapter: all motion commands; OA queued rows).
-QUEUED_FALLBACK = frozenset(
-    {
-        "Delay",
-        "MoveJoints",
-        "MoveJointsRel",
-        "MoveJointsVel",
-        "MoveJump",
-        "MoveLin",
-        "MoveLinRelTrf",
-        "MoveLinRelWrf",
-        "MoveLinVelTrf",
-        "MoveLinVelWrf",
-        "MovePose",
-        "SetCheckpoint",
-        # the motion-command settings (§3.1.5) are queued like the moves they configure
-        *FALLBACK_DEACTIVATION,
-        "SetOutputState",
-        "SetVacuumPurgeDuration",
-        "SetVacuumThreshold",
-        "VacuumGrip",
-        "VacuumRelease",
-    }
-)
-#: MVK01 commands (OA chapter): 1044 without the module, 1043 for a bank other than 1.
-MODULE_COMMANDS = frozenset(
-    {
-        "GetIoSim",
-        "SetIoSim",
-        "GetRtInputState",
-        "GetRtIoStatus",
-        "GetRtOutputState",
-        "GetRtVacuumPressure",
-        "GetRtVacuumState",
-        "GetVacuumPurgeDuration",
-        "GetVacuumThreshold",
-        "SetOutputState",
-        "SetOutputState_Immediate",
-        "SetVacuumPurgeDuration",
-        "SetVacuumPurgeDuration_Immediate",
-        "SetVacuumThreshold",
-        "SetVacuumThreshold_Immediate",
-        "VacuumGrip",
-        "VacuumGrip_Immediate",
-        "VacuumRelease",
-        "VacuumRelease_Immediate",
-    }
-)
-#: Argument counts used when commands.yaml does not describe a command.
-FALLBACK_ARITY: dict[str, tuple[int, ...]] = {
-    **{name: (4,) for name in ("MoveJoints", "MoveJointsRel", "MoveJointsVel", "MovePose", "MoveJump")},
-    **{
-        name: (4,) for name in ("MoveLin", "MoveLinRelTrf", "MoveLinRelWrf", "MoveLinVelTrf", "MoveLinVelWrf")
-    },
-    **{name: (4,) for name in ("SetTrf", "SetWrf", "SetPayload", "SetTorqueLimits", "SetToolSphere")},
-    **{name: (4,) for name in ("SetMoveJumpHeight", "SetMoveJumpApproachVel")},
-    **{
-        name: (2,)
-        for name in ("SetTorqueLimitsCfg", "SetWorkZoneCfg", "SetVacuumThreshold", "LogUserCommands")
-    },
-    "SetWorkZoneLimits": (6,),
-    "SetJointLimits": (3,),
-    "Delay": (1,),
-    "SetCheckpoint": (1,),
-    "SyncCmdQueue": (0, 1),
-    "ActivateSim": (0, 1),
-    "GetJointLimits": (1,),
-    "GetModelJointLimits": (1,),
-    "GetSafetyStopStatus": (1,),
-    "ConnectionWatchdog": (1,),
-}
 TIME_SCALED_MIN = 1e-3
 #: Recovery mode caps joint velocity and acceleration at this fraction (RC › SetRecoveryMode p. 211:
 #: "significantly reduced", the value is not stated); a setter above it is answered [2051] (Table 2).
@@ -257,30 +134,7 @@ class Robot(RobotCore):
     # ----------------------------------------------------------------------------------------------
     # Dispatch support
     # ----------------------------------------------------------------------------------------------
-    def default_requires(self, name: str) -> frozenset[str]:
-        if name in QUEUED_FALLBACK:
-            return frozenset({"activated", "not-in-error"})
-        if name in ACTIVATED_ONLY:
-            return frozenset({"activated"})
-        if name in DEACTIVATED_ONLY:
-            return frozenset({"deactivated"})
-        return frozenset()
-
     def check_preconditions(self, name: str, rule: CommandRule | None, values: tuple[Value, ...]) -> None:
-        if rule is None:
-            expected = FALLBACK_ARITY.get(name)
-            if expected is not None and len(values) not in expected:
-                raise CommandRefused(1003)
-        if name in MODULE_COMMANDS and rule is None:
-            if values and name.endswith(
-                ("IoSim", "InputState", "OutputState", "IoStatus", "OutputState_Immediate")
-            ):
-                if values[0] != 1:
-                    raise CommandRefused(1043)
-            if not name.endswith("IoSim") and not self.module_available():
-                raise CommandRefused(1044)
-        if name in ("ActivateSim", "DeactivateSim") and self.activated:
-            raise CommandRefused(1027)  # Table 1: simulation mode changes only while deactivated
         super().check_preconditions(name, rule, values)
         if self.saving_program is not None and self.aborts_saving(name, rule):
             self.saved_programs.pop(str(self.saving_program), None)
@@ -292,9 +146,7 @@ class Robot(RobotCore):
         return not (self.is_queued(name, rule) or name.startswith("Get") or name in ALLOWED_WHILE_SAVING)
 
     def is_queued(self, name: str, rule: CommandRule | None) -> bool:
-        if rule is not None:
-            return rule.queued
-        return name in QUEUED_FALLBACK
+        return rule is not None and rule.queued  # commands.yaml ``execution`` (§3.1.4)
 
     def queue_command(self, invocation: Invocation) -> None:
         """Put a queued command in the FIFO (§3.1.4); its reply, if any, comes when it executes.
@@ -776,10 +628,6 @@ class Robot(RobotCore):
         handler = super().handler_for(name)
         if handler is None and name in SETTING_GETTERS:
             return self.setting_request
-        if handler is None and (
-            name in QUEUED_FALLBACK or name in FALLBACK_DEFAULTS or name in MODULE_COMMANDS
-        ):
-            return self.generic_command  # known without a spec entry: answered like a spec command
         return handler
 
     def cmd_GetConf(self, inv: Invocation) -> None:
@@ -1078,7 +926,6 @@ class Robot(RobotCore):
     # Queued commands (MC chapter): receipt
     # ----------------------------------------------------------------------------------------------
     def _queued(self, inv: Invocation) -> None:
-        self._expect_fallback(inv)
         self.queue_command(inv)
 
     def cmd_MoveJoints(self, inv: Invocation) -> None:
@@ -1438,12 +1285,6 @@ class Robot(RobotCore):
     def _expect(self, inv: Invocation, count: int) -> None:
         if len(inv.values) != count:
             raise CommandRefused(1003)
-
-    def _expect_fallback(self, inv: Invocation) -> None:
-        if inv.rule is None or inv.rule.args is None:
-            expected = FALLBACK_ARITY.get(inv.name)
-            if expected is not None and len(inv.values) not in expected:
-                raise CommandRefused(1003)
 
     def _flag(self, inv: Invocation) -> int:
         self._expect(inv, 1)

@@ -10,6 +10,7 @@ import signal
 import sys
 from pathlib import Path
 
+from conformance.emulator._catalog import SpecsNotLoaded
 from conformance.emulator._config import DEFAULT_FIRMWARE, EmulatorConfig
 from conformance.emulator._server import Emulator
 
@@ -36,12 +37,11 @@ def config_from_args(args: argparse.Namespace) -> EmulatorConfig:
 
 
 async def serve(config: EmulatorConfig, announce: bool = True) -> int:
-    emulator = (config.emulator_class or Emulator)(config)
-    if emulator.catalog.spec_error is not None:
-        sys.stderr.write(
-            "meca-conformance: warning: specs not loaded, built-in data used "
-            f"({emulator.catalog.spec_error})\n"
-        )
+    try:
+        emulator = (config.emulator_class or Emulator)(config)
+    except SpecsNotLoaded as error:  # no built-in copy of the specs to serve instead (_catalog)
+        sys.stderr.write(f"meca-conformance: error: {error}\n")
+        return EXIT_USAGE
     try:
         await emulator.start()
     except OSError as error:

@@ -48,103 +48,22 @@ RESET_BUTTON_STOPS = frozenset({3069, 3070, 3080, 3082, 3083, 3085, 3087})
 #: connection drop, CY MinorErrorResettable for 3087).
 RESUME_MOTION_STOPS = frozenset({3032, 3081, 3086, 3087})
 
+#: Defaults commands.yaml does not state (not a copy of it: the emulator's own choices where it is silent).
+#: SetConf / SetConfTurn: the spec's default is ``*`` (automatic selection, DR › GetConf p. 232, GetConfTurn
+#: p. 233); which configuration is in force when SetAutoConf(0) comes without a SetConf is not stated:
+#: elbow 1 and turn 0. SetPayload: the spec states m = 0 only (commands.yaml notes: "the default centre
+#: of mass is not stated", RC › SetPayload): the centre of mass is taken as 0,0,0 in the FRF.
+UNSTATED_DEFAULTS: dict[str, tuple[Value, ...]] = {
+    "SetConf": (1,),
+    "SetConfTurn": (0,),
+    "SetPayload": (0.0, 0.0, 0.0, 0.0),
+}
+
 #: Real-time data whose payload has no timestamp: GetJoints [2026] and GetPose [2027] (RT chapter).
 UNSTAMPED_REALTIME_CODES = frozenset({2026, 2027})
 #: Real-time codes the monitoring port sends only when their value changes (2218 elbow, 2219 turn
 #: configuration; Table 3 chg), not every cycle.
 ON_CHANGE_CODES = (2218, 2219)
-
-#: Defaults used when commands.yaml gives none (facts §2; §3.1.5).
-FALLBACK_DEFAULTS: dict[str, tuple[Value, ...]] = {
-    "SetJointVel": (25.0,),
-    "SetJointAcc": (100.0,),
-    "SetJointVelLimit": (100.0,),
-    "SetCartLinVel": (150.0,),
-    "SetCartAngVel": (45.0,),
-    "SetCartAcc": (50.0,),
-    "SetBlending": (100.0,),
-    "SetVelTimeout": (0.05,),
-    "SetAutoConf": (1,),
-    "SetAutoConfTurn": (1,),
-    "SetConf": (1,),
-    "SetConfTurn": (0,),
-    "SetMoveMode": (0,),
-    "SetMoveDuration": (3.0,),
-    "SetMoveDurationCfg": (4,),
-    "SetMoveJumpHeight": (10.0, 10.0, 0.0, 102.0),
-    "SetMoveJumpApproachVel": (10.0, 1.0, 10.0, 1.0),
-    "SetPayload": (0.0, 0.0, 0.0, 0.0),
-    "SetTorqueLimits": (100.0, 100.0, 100.0, 100.0),
-    "SetTorqueLimitsCfg": (0, 2),
-    "SetTrf": (0.0, 0.0, 0.0, 0.0),
-    "SetWrf": (0.0, 0.0, 0.0, 0.0),
-    "SetTimeScaling": (100.0,),
-    "SetEob": (1,),
-    "SetEom": (0,),
-    "SetRecoveryMode": (0,),
-    "SetJointLimitsCfg": (0,),
-    "SetPStop2Cfg": (3,),
-    "SetRobotName": ("mcs500",),
-    "SetSimModeCfg": (1,),
-    "SetNetworkOptions": (3,),
-    "EnableEtherNetIp": (0,),
-    "EnableProfinet": (0,),
-    "SetCalibrationCfg": (1,),
-    "SetCollisionCfg": (4,),
-    "SetToolSphere": (0.0, 0.0, 0.0, 0.0),
-    "SetWorkZoneCfg": (4, 1),
-    "SetWorkZoneLimits": (-10000.0, -10000.0, -10000.0, 10000.0, 10000.0, 10000.0),
-    "SetVacuumThreshold": (-40.0, -30.0),
-    "SetVacuumPurgeDuration": (0.1,),
-    "SetIoSim": (0,),
-    "LogUserCommands": (0, 0),
-}
-#: Persistence classes used when commands.yaml gives none (§3.1.5; CC and WZ chapters).
-FALLBACK_PERSISTENT = frozenset(
-    {
-        "SetJointLimitsCfg",
-        "SetPStop2Cfg",
-        "SetRobotName",
-        "SetSimModeCfg",
-        "SetNetworkOptions",
-        "EnableEtherNetIp",
-        "EnableProfinet",
-        "SetCalibrationCfg",
-        "SetCollisionCfg",
-        "SetToolSphere",
-        "SetWorkZoneCfg",
-        "SetWorkZoneLimits",
-    }
-)
-FALLBACK_BOOT = frozenset(
-    {"SetEob", "SetEom", "SetTimeScaling", "SetRecoveryMode", "SetVacuumThreshold", "SetVacuumPurgeDuration"}
-)
-FALLBACK_DEACTIVATION = frozenset(
-    {
-        "SetJointVel",
-        "SetJointAcc",
-        "SetJointVelLimit",
-        "SetCartLinVel",
-        "SetCartAngVel",
-        "SetCartAcc",
-        "SetBlending",
-        "SetVelTimeout",
-        "SetAutoConf",
-        "SetAutoConfTurn",
-        "SetConf",
-        "SetConfTurn",
-        "SetMoveMode",
-        "SetMoveDuration",
-        "SetMoveDurationCfg",
-        "SetMoveJumpHeight",
-        "SetMoveJumpApproachVel",
-        "SetPayload",
-        "SetTorqueLimits",
-        "SetTorqueLimitsCfg",
-        "SetTrf",
-        "SetWrf",
-    }
-)
 
 
 class RobotLink(Protocol):
@@ -420,38 +339,35 @@ class RobotCore:
         self._last_status = None
 
     def setting_names(self) -> list[str]:
-        """Every setter with a default: the spec's and the built-in ones."""
-        names = dict.fromkeys(FALLBACK_DEFAULTS)
-        for rule in self.catalog.commands.values():
-            if rule.default is not None and rule.name.startswith(("Set", "Enable")):
-                names[rule.name] = None
-        return list(names)
+        """Every setter with a default in commands.yaml (the only source of defaults)."""
+        return [
+            rule.name
+            for rule in self.catalog.commands.values()
+            if rule.default is not None and rule.name.startswith(("Set", "Enable"))
+        ]
 
     def default_of(self, name: str) -> tuple[Value, ...]:
-        """commands.yaml ``default`` when it is a value of the right type, else the built-in default."""
+        """commands.yaml ``default`` when it gives a value of the right type for every argument; else
+        the emulator's choice where the spec leaves a value unstated (``UNSTATED_DEFAULTS``); else none."""
         rule = self.catalog.lookup(name)
-        fallback = FALLBACK_DEFAULTS.get(name, ())
-        if rule is not None and rule.default:
-            values = tuple(_as_value(v) for v in rule.default)
-            usable = [v for v in values if v is not None]
-            textual = rule.args is not None and any(
-                a.type.lower() in {"string", "text", "name"} for a in rule.args
-            )
-            if len(usable) == len(values) and (textual or not any(isinstance(v, str) for v in usable)):
-                if not fallback or len(usable) == len(fallback):
-                    return tuple(usable)
-        return fallback
+        if rule is None:
+            return ()
+        values = tuple(_as_value(v) for v in rule.default or ())
+        usable = tuple(v for v in values if v is not None)
+        textual = rule.args is not None and any(
+            a.type.lower() in {"string", "text", "name"} for a in rule.args
+        )
+        typed = len(usable) == len(values) and (textual or not any(isinstance(v, str) for v in usable))
+        complete = not rule.args or len(usable) == len(rule.args)
+        if usable and typed and (complete or name not in UNSTATED_DEFAULTS):
+            return usable
+        return UNSTATED_DEFAULTS.get(name, ())
 
     def persistence_of(self, name: str) -> str:
+        """commands.yaml ``persistence`` (§3.1.5): persistent, boot, deactivation or none."""
         rule = self.catalog.lookup(name)
         if rule is not None and rule.persistence in {"persistent", "boot", "deactivation"}:
             return rule.persistence
-        if name in FALLBACK_PERSISTENT:
-            return "persistent"
-        if name in FALLBACK_DEACTIVATION:
-            return "deactivation"
-        if name in FALLBACK_BOOT:
-            return "boot"
         return "none"
 
     def stored_or_default(self, name: str) -> tuple[Value, ...]:
@@ -969,20 +885,21 @@ class RobotCore:
     def check_preconditions(self, name: str, rule: CommandRule | None, values: tuple[Value, ...]) -> None:
         """Usage restrictions (facts §0): 1043/1044 module, 1005 not activated, 1026 needs deactivation,
         1011 in error (queued commands and those the spec marks not-in-error, §3.3.1 / errata I-16)."""
-        if rule is not None and rule.requires:
-            requires = rule.requires
-        elif rule is not None and rule.queued:
-            requires = frozenset({"activated", "not-in-error"})
-        else:
-            requires = self.default_requires(name)
+        if rule is None:
+            return  # a handler without a commands.yaml entry: the spec states no precondition
+        requires = rule.requires
+        if not requires and rule.queued:
+            requires = frozenset({"activated", "not-in-error"})  # §3.1.4: the queue runs only activated
         if "activated" in requires and not self.activated:
             raise CommandRefused(1005)
         if "deactivated" in requires and self.activated:
-            raise CommandRefused(1026)
+            # Table 1: 1027 is the code of a simulation-mode change while activated; the entries that
+            # may answer it list it in ``errors`` (ActivateSim, DeactivateSim), the others answer 1026.
+            raise CommandRefused(1027 if 1027 in rule.errors else 1026)
         if "not-in-error" in requires and self.error:
             raise CommandRefused(1011)
         if "module-present" in requires:
-            if rule is not None and rule.args:
+            if rule.args:
                 for spec, value in zip(rule.args, values, strict=False):
                     if spec.name == "bid" and value != 1:
                         raise CommandRefused(1043)
@@ -992,10 +909,6 @@ class RobotCore:
     def module_available(self) -> bool:
         """An MVK01 is present, or simulated with SetIoSim(1,1) (OA › SetIoSim p. 328)."""
         return self.config.io_module_present or int(self.setting_number("SetIoSim")) == 1
-
-    def default_requires(self, name: str) -> frozenset[str]:
-        """Preconditions of commands that commands.yaml does not describe."""
-        return frozenset()
 
     def handle_text(self, text: str, command: Command) -> None:
         """Answer one received command (§3.1.3): dispatch, validate, check the state, run the handler."""

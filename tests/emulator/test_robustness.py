@@ -27,7 +27,7 @@ ROBUST = settings(
     deadline=None,
     suppress_health_check=[HealthCheck.too_slow],
 )
-COMMAND_NAMES = sorted(load_catalog(None).commands) or ["MoveJoints", "SetJointVel", "GetStatusRobot"]
+COMMAND_NAMES = sorted(load_catalog(None).commands)
 ARGUMENT = st.one_of(
     st.integers(-100_000, 100_000).map(str),
     st.floats(allow_nan=True, allow_infinity=True).map(repr),
