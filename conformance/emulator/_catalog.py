@@ -92,6 +92,8 @@ class CommandRule:
     readback: str | None = None
     robots: tuple[str, ...] = ("mcs500",)
     other_robot_replies: tuple[int, ...] = ()
+    #: Messages the command causes besides its reply (commands.yaml ``emits``, e.g. a Table 3 chg code).
+    emits: tuple[int, ...] = ()
 
     @property
     def queued(self) -> bool:
@@ -262,6 +264,7 @@ def _command_rule(entry: object, robot: object) -> CommandRule:
         readback=str(readback) if readback else None,
         robots=tuple(str(r).lower() for r in _tuple(_attr(entry, "robots"))) or ("mcs500",),
         other_robot_replies=_ints(_attr(entry, "other_robot_replies")),
+        emits=_ints(_attr(entry, "emits")),
     )
 
 

@@ -41,76 +41,6 @@ from conformance.emulator._robot import (
 )
 from conformance.protocol import parse_float
 
-#: Data requests answered from a stored setting: getter → (setter, reply code). The code of
-#: commands.yaml (``replies``) wins where the manual's sources disagree (errata I-2, I-3, I-4).
-SETTING_GETTERS: dict[str, tuple[str, int]] = {
-    "GetJointVel": ("SetJointVel", 2152),
-    "GetJointAcc": ("SetJointAcc", 2153),
-    "GetJointVelLimit": ("SetJointVelLimit", 2169),
-    "GetCartLinVel": ("SetCartLinVel", 2154),
-    "GetCartAngVel": ("SetCartAngVel", 2155),
-    "GetCartAcc": ("SetCartAcc", 2156),
-    "GetBlending": ("SetBlending", 2150),
-    "GetVelTimeout": ("SetVelTimeout", 2151),
-    "GetMoveMode": ("SetMoveMode", 2189),
-    "GetMoveDuration": ("SetMoveDuration", 2191),
-    "GetMoveDurationCfg": ("SetMoveDurationCfg", 2190),
-    "GetMoveJumpHeight": ("SetMoveJumpHeight", 2174),
-    "GetMoveJumpApproachVel": ("SetMoveJumpApproachVel", 2175),
-    "GetPayload": ("SetPayload", 2192),
-    "GetTorqueLimits": ("SetTorqueLimits", 2161),
-    "GetTorqueLimitsCfg": ("SetTorqueLimitsCfg", 2160),
-    "GetTimeScaling": ("SetTimeScaling", 2015),
-    "GetPStop2Cfg": ("SetPStop2Cfg", 2179),
-    "GetSimModeCfg": ("SetSimModeCfg", 2187),
-    "GetCalibrationCfg": ("SetCalibrationCfg", 2171),
-    "GetEthernetIpEnabled": ("EnableEtherNetIp", 2073),
-    "GetProfinetEnabled": ("EnableProfinet", 2077),
-    "GetRobotName": ("SetRobotName", 2095),
-    "GetWorkZoneCfg": ("SetWorkZoneCfg", 2163),
-    "GetWorkZoneLimits": ("SetWorkZoneLimits", 2165),
-    "GetToolSphere": ("SetToolSphere", 2167),
-    "GetCollisionCfg": ("SetCollisionCfg", 2181),
-    "GetVacuumThreshold": ("SetVacuumThreshold", 2172),
-    "GetVacuumPurgeDuration": ("SetVacuumPurgeDuration", 2173),
-    "GetJointLimitsCfg": ("SetJointLimitsCfg", 2094),
-    "GetTrf": ("SetTrf", 2014),
-    "GetWrf": ("SetWrf", 2013),
-    "GetRecoveryMode": ("SetRecoveryMode", 2122),
-}
-#: Real-time data requests: command → code (RT chapter; Table 2).
-REALTIME_GETTERS: dict[str, int] = {
-    "GetRtTargetJointPos": 2200,
-    "GetRtTargetCartPos": 2201,
-    "GetRtTargetJointVel": 2202,
-    "GetRtTargetJointTorq": 2203,
-    "GetRtTargetCartVel": 2204,
-    "GetRtTargetConf": 2208,
-    "GetRtTargetConfTurn": 2209,
-    "GetRtJointPos": 2210,
-    "GetRtCartPos": 2211,
-    "GetRtJointVel": 2212,
-    "GetRtJointTorq": 2213,
-    "GetRtCartVel": 2214,
-    "GetRtConf": 2218,
-    "GetRtConfTurn": 2219,
-    "GetRtWrf": 2228,
-    "GetRtTrf": 2229,
-    "GetRtVacuumPressure": 2343,
-}
-#: Instantaneous setters answered with a fixed code: setter → (reply code, chg code on monitoring).
-SETTER_REPLIES: dict[str, tuple[int, int | None]] = {
-    "SetPStop2Cfg": (2178, None),
-    "SetSimModeCfg": (2188, None),
-    "SetWorkZoneCfg": (2164, 2163),
-    "SetWorkZoneLimits": (2166, 2165),
-    "SetToolSphere": (2168, 2167),
-    "SetCollisionCfg": (2180, 2181),
-    "SetRobotName": (2085, 2095),
-    "SetNetworkOptions": (2085, None),
-    "EnableEtherNetIp": (2085, None),
-    "EnableProfinet": (2085, None),
-}
 TIME_SCALED_MIN = 1e-3
 #: Recovery mode caps joint velocity and acceleration at this fraction (RC › SetRecoveryMode p. 211:
 #: "significantly reduced", the value is not stated); a setter above it is answered [2051] (Table 2).
@@ -545,11 +475,13 @@ class Robot(RobotCore):
         self.reply(2027, self.format_values(self.current_pose().as_tuple()))
 
     def realtime_request(self, inv: Invocation) -> None:
-        code = REALTIME_GETTERS[inv.name]
+        code = inv.rule.replies[0] if inv.rule is not None and inv.rule.replies else None
+        if code is None:
+            raise CommandRefused(1001)  # commands.yaml names no real-time code for it
         body = self.realtime_body(code, self.now())
         if body is None:
             raise CommandRefused(1001)
-        self.reply(self.reply_code(inv, code), body)
+        self.reply(code, body)
 
     def cmd_GetRtTargetJointPos(self, inv: Invocation) -> None:
         """RT › GetRtTargetJointPos (p. 281): [2200][t,θ1,θ2,d3,θ4]."""
@@ -620,13 +552,18 @@ class Robot(RobotCore):
         self.realtime_request(inv)
 
     def setting_request(self, inv: Invocation) -> None:
-        setter, code = SETTING_GETTERS[inv.name]
-        self.reply(self.reply_code(inv, code), self.format_values(self.setting(setter)))
+        """A data request of a stored setting: the setter whose commands.yaml ``readback`` it is, answered
+        with the request's ``replies`` code (errata I-2, I-3, I-4: commands.yaml wins)."""
+        setter = self.catalog.readback_of(inv.name)
+        if setter is None:
+            raise CommandRefused(1001)
+        self.reply(self.reply_code(inv, 2085), self.format_values(self.setting(setter.name)))
 
     def handler_for(self, name: str) -> Callable[[Invocation], None] | None:
-        """``cmd_<Name>``, else the stored-setting reader for every entry of SETTING_GETTERS."""
+        """``cmd_<Name>``, else the stored-setting reader for a Get* that commands.yaml names as a
+        setter's ``readback``."""
         handler = super().handler_for(name)
-        if handler is None and name in SETTING_GETTERS:
+        if handler is None and name.startswith("Get") and self.catalog.readback_of(name) is not None:
             return self.setting_request
         return handler
 
@@ -747,7 +684,6 @@ class Robot(RobotCore):
     # Persistent configuration setters (CC and WZ chapters)
     # ----------------------------------------------------------------------------------------------
     def configuration_setter(self, inv: Invocation) -> None:
-        code, chg = SETTER_REPLIES[inv.name]
         if inv.name == "SetWorkZoneLimits":
             values = inv.numbers()
             if len(values) != 6:
@@ -760,9 +696,10 @@ class Robot(RobotCore):
                 self.store_setting(inv.name, values)
         else:
             self.store_setting(inv.name, inv.values)
-        self.reply(self.reply_code(inv, code), command_text=inv.text)
-        if chg is not None:
-            self.emit(chg, self.format_values(self.setting(inv.name)), control=False, monitoring=True)
+        self.reply(self.reply_code(inv, 2085), command_text=inv.text)
+        # commands.yaml ``emits``: the changed configuration's code, on the monitoring port (Table 3 chg).
+        for code in inv.rule.emits if inv.rule is not None else ():
+            self.emit(code, self.format_values(self.setting(inv.name)), control=False, monitoring=True)
 
     def cmd_SetPStop2Cfg(self, inv: Invocation) -> None:
         """CC › SetPStop2Cfg (p. 185): l ∈ {2 pause, 3 clear}; [2178]."""
