@@ -248,14 +248,16 @@ class _MessageChannel:
         mark = self.mark()
         if self.closed:
             raise LinkError(f"{self.channel_name} connection to port {self._port} is closed")
+        # Recorded before it goes out: the reader thread may record the reply before sendall returns,
+        # and the transcript must never show an answer ahead of its question.
+        self._recorder.record(
+            self.channel_name, "tx", data, self._port, self._connection_id, self._local_port
+        )
         try:
             self._sock.sendall(data)
         except OSError as error:
             reason = error.strerror or error
             raise LinkError(f"cannot send on {self.channel_name} port {self._port}: {reason}") from None
-        self._recorder.record(
-            self.channel_name, "tx", data, self._port, self._connection_id, self._local_port
-        )
         return mark
 
     def close(self) -> None:
@@ -395,8 +397,8 @@ class StimulusChannel:
     def send(self, text: str, timeout: float = DEFAULT_TIMEOUT) -> str:
         data = text.encode("ascii") + b"\n"
         try:
-            self._sock.sendall(data)
             self._recorder.record("stimulus", "tx", data, self._port, self._connection_id, self._local_port)
+            self._sock.sendall(data)
             self._sock.settimeout(timeout)
             while b"\n" not in self._buffer:
                 chunk = self._sock.recv(4096)
