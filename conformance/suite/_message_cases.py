@@ -40,26 +40,42 @@ def _connections(entries: Iterable[TranscriptEntry]) -> dict[tuple[str, int], li
     return grouped
 
 
-def _control_port_monitoring_windows(entries: list[TranscriptEntry]) -> list[tuple[float, bool]]:
-    """(time, on) whenever the suite sent SetCtrlPortMonitoring on this connection (RC p. 204)."""
-    switches: list[tuple[float, bool]] = []
+def _control_port_monitoring_windows(entries: list[TranscriptEntry]) -> list[tuple[float, float]]:
+    """(from, until) arrival times during which the monitoring stream may be copied to this control
+    connection (RC › SetCtrlPortMonitoring, p. 204).
+
+    A window opens when the suite sends SetCtrlPortMonitoring(1) and closes when the reply [2096] to
+    SetCtrlPortMonitoring(0) arrives: the robot answers commands in order, so copies sent before that
+    reply were still on; a switch-off that is never confirmed leaves the window open. The endpoint's own
+    reply, not a guess of how long a copy may be in flight, decides.
+    """
+    windows: list[tuple[float, float]] = []
+    opened: float | None = None
+    closing = False
     for entry in entries:
+        if entry.direction == "rx" and closing and b"[2096]" in entry.data:
+            if opened is not None:
+                windows.append((opened, entry.time))
+            opened, closing = None, False
+            continue
         if entry.direction != "tx":
             continue
         for piece in entry.data.replace(b"\r", b"\x00").replace(b"\n", b"\x00").split(b"\x00"):
             parsed = parse_command(piece.decode("ascii", errors="replace")).command
-            if parsed is not None and parsed.name == "SetCtrlPortMonitoring" and parsed.args:
-                switches.append((entry.time, parsed.args[0].strip() == "1"))
-    return switches
+            if parsed is None or parsed.name != "SetCtrlPortMonitoring" or not parsed.args:
+                continue
+            if parsed.args[0].strip() == "1":
+                opened = entry.time if opened is None else opened
+                closing = False
+            else:
+                closing = opened is not None
+    if opened is not None:
+        windows.append((opened, float("inf")))
+    return windows
 
 
-def _monitoring_on(switches: list[tuple[float, bool]], at: float) -> bool:
-    state = False
-    for time, on in switches:
-        if time <= at:
-            state = on
-    # A copy may still arrive shortly after it was switched off (already in flight): be lenient.
-    return state or any(not on and 0 <= at - time < 0.5 for time, on in switches)
+def _monitoring_on(windows: list[tuple[float, float]], at: float) -> bool:
+    return any(start <= at <= end for start, end in windows)
 
 
 class _Summary:

@@ -99,6 +99,15 @@ class ControlCopyIgnored(Robot):
         self.ctrl_port_monitoring = False
 
 
+class ControlCopyKeptAfterOff(Robot):
+    """SetCtrlPortMonitoring(0) answered "disabled" but the stream is still copied to control (§3.1.2)."""
+
+    def cmd_SetCtrlPortMonitoring(self, inv: Invocation) -> None:
+        was_on = self.ctrl_port_monitoring
+        super().cmd_SetCtrlPortMonitoring(inv)
+        self.ctrl_port_monitoring = self.ctrl_port_monitoring or was_on
+
+
 # ------------------------------------------------------------------------------------------ error mode
 class NoErrorModeOnJointLimit(Robot):
     """A move beyond the joint limits gets [1007] but the robot does not enter error mode (§3.3.1)."""
@@ -337,6 +346,12 @@ MUTANTS: tuple[Mutant, ...] = (
         {"robot_class": ControlCopyIgnored},
         ("PROTO-CTRL-PORT-MONITORING",),
         frozenset({"PROTO-CTRL-PORT-MONITORING"}),
+    ),
+    Mutant(
+        "control-copy-kept-after-off",
+        {"robot_class": ControlCopyKeptAfterOff},
+        ("PROTO-CTRL-PORT-MONITORING", "PROTO-MESSAGE-FORMAT"),
+        frozenset({"CODE-2230"}),
     ),
     Mutant(
         "no-error-mode-on-joint-limit",
