@@ -80,8 +80,9 @@ def test_checkpoint_is_reported_on_control_and_monitoring(control: Wire, monitor
 
 def test_end_of_block_comes_after_the_last_checkpoint(control: Wire) -> None:
     activate(control)
-    control.send("MoveJointsRel(2,0,0,0)")
-    control.send("SetCheckpoint(1)")
+    # One write: both are queued before the move can end (sent apart, a slow machine may let the
+    # queue run empty, and so send EOB, before the checkpoint arrives — which would be right).
+    control.send_bytes(b"MoveJointsRel(2,0,0,0)\x00SetCheckpoint(1)\x00")
     codes = [m.code for m in control.collect_until(3012)]
     assert codes.index(3030) < codes.index(3012)
 
