@@ -13,6 +13,7 @@ from conformance.engine._channels import ChannelFactory
 from conformance.engine._guard import MotionGuard
 from conformance.engine._options import RunOptions, Target
 from conformance.transcript import Recorder
+from conformance.transport import LinkError
 
 if TYPE_CHECKING:
     from conformance.spec import SpecSet
@@ -198,12 +199,24 @@ class CaseContext:
         )
         return channel
 
-    def open_monitor(self) -> MonitoringChannel:
-        """A monitoring connection (closed at case end)."""
+    def open_monitor(self, *, await_first: bool = True) -> MonitoringChannel:
+        """A monitoring connection (closed at case end).
+
+        By default it returns once the endpoint has sent its first message (the banner, the state on
+        connection, or periodic data, §3.1.2): only then is the connection surely served, so a state
+        change the case causes next cannot be missed because the endpoint had not accepted it yet. If
+        nothing comes before the connect deadline, or the endpoint closes it, the channel is returned as
+        it is and the case judges what it got.
+        """
         self._check_alive()
         channel: MonitoringChannel = self._own(
             self._factory.open_monitor(self.recorder, self.connect_timeout)
         )
+        if await_first and not self.options.dry_run:
+            try:
+                channel.wait_for(lambda _message: True, timeout=self.connect_timeout)
+            except LinkError:
+                pass
         return channel
 
     def stimulus(self) -> StimulusChannel:
