@@ -66,6 +66,14 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--list", action="store_true", help="list the cases and exit")
     run.add_argument("--dry-run", action="store_true", help="print every command the run would send")
     run.add_argument(
+        "--max-duration",
+        type=float,
+        default=None,
+        metavar="S",
+        help="end the run after S seconds whatever the endpoint does (default: 180 s standard, "
+        "90 s quick, 540 s thorough)",
+    )
+    run.add_argument(
         "--velocity",
         type=_percent,
         default=None,

@@ -5,7 +5,7 @@ offline with the same verdicts (architecture.md). ``registered_checks()`` lists 
 property each verifies; ``select_checks`` picks some by name or glob.
 """
 
-from conformance.checks._findings import Deviation, Finding, Note
+from conformance.checks._findings import Deviation, Finding, Note, merge_findings
 from conformance.checks._messages import (
     message_framing,
     message_grammar,
@@ -90,6 +90,7 @@ __all__ = [
     "generic_codes",
     "invalid_argument_rejected",
     "is_for_mcs500",
+    "merge_findings",
     "message_framing",
     "message_grammar",
     "messages_of",

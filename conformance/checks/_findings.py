@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from typing import TypeVar
 
 from conformance.transcript import TranscriptEntry
 
@@ -17,6 +20,8 @@ class Deviation:
     observed: str
     message: str
     transcript: tuple[TranscriptEntry, ...] = ()
+    count: int = 1  # findings of the same rule on the same message kind merged into this one
+    last_observed: str = ""  # the observation of the last of them, when count > 1
 
 
 @dataclass(frozen=True)
@@ -27,6 +32,38 @@ class Note:
     section: str
     observed: str
     message: str
+    count: int = 1
+    last_observed: str = ""
 
 
 Finding = Deviation | Note
+_F = TypeVar("_F", Deviation, Note)
+
+_CODE = re.compile(r"\[(\d{4})\]")
+_NUMBER = re.compile(r"-?\d+(?:\.\d+)?")
+
+
+def _merge_key(finding: Deviation | Note) -> tuple[str, ...]:
+    """One rule on one message kind: the requirement, the code the finding is about, and what it
+    expects with its numbers blanked (so 687 periodic messages with one wrong field make one key)."""
+    code = next(
+        (m.group(1) for text in (finding.observed, getattr(finding, "expected", ""), finding.message)
+         if (m := _CODE.search(text))),
+        "",
+    )  # fmt: skip
+    expected = _NUMBER.sub("#", getattr(finding, "expected", ""))
+    return (type(finding).__name__, finding.requirement, code, expected)
+
+
+def merge_findings(findings: Sequence[_F]) -> tuple[_F, ...]:
+    """Merge the findings of one rule on one message kind: the first is kept, with the count and the
+    last observation, in the order the first of each kind came."""
+    merged: dict[tuple[str, ...], _F] = {}
+    for finding in findings:
+        key = _merge_key(finding)
+        first = merged.get(key)
+        if first is None:
+            merged[key] = finding
+        else:
+            merged[key] = replace(first, count=first.count + finding.count, last_observed=finding.observed)
+    return tuple(merged.values())

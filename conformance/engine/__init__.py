@@ -6,7 +6,9 @@ See docs/contracts.md ("Engine") for the seams with the suite, the transport and
 from conformance.engine._baseline import Baseline, BaselineError, load_baseline
 from conformance.engine._case import (
     CASE_MARKERS,
+    VERDICT_OUTCOMES,
     Case,
+    CaseBlocked,
     CaseDeadlineExceeded,
     CaseResult,
     DryRunStop,
@@ -23,9 +25,16 @@ from conformance.engine._channels import (
     TransportChannelFactory,
     describe_error,
 )
-from conformance.engine._context import MOTION_NOT_ALLOWED, NO_STIMULUS_PORT, CaseContext, ControlSession
+from conformance.engine._context import (
+    MONITOR_PORT_GOAL,
+    MOTION_NOT_ALLOWED,
+    NO_STIMULUS_PORT,
+    CaseContext,
+    ControlSession,
+)
 from conformance.engine._guard import MotionGuard, motion_command_names
 from conformance.engine._main import UsageError, bundled_emulator, run_main
+from conformance.engine._memory import BarrierMode, Blocker, RunMemory
 from conformance.engine._options import (
     PROFILE_SETTINGS,
     Profile,
@@ -36,18 +45,26 @@ from conformance.engine._options import (
 )
 from conformance.engine._runner import EXIT_DEVIATIONS, EXIT_ERROR, EXIT_OK, RunListener, Runner, RunRecord
 from conformance.engine._select import SelectionError, compile_selection, select_cases
+from conformance.engine._waits import RUN_BOUND_S, WAIT_SECONDS, Wait
 
 __all__ = [
     "CASE_MARKERS",
     "EXIT_DEVIATIONS",
     "EXIT_ERROR",
     "EXIT_OK",
+    "MONITOR_PORT_GOAL",
     "MOTION_NOT_ALLOWED",
     "NO_STIMULUS_PORT",
     "PROFILE_SETTINGS",
+    "RUN_BOUND_S",
+    "VERDICT_OUTCOMES",
+    "WAIT_SECONDS",
+    "BarrierMode",
     "Baseline",
     "BaselineError",
+    "Blocker",
     "Case",
+    "CaseBlocked",
     "CaseContext",
     "CaseDeadlineExceeded",
     "CaseResult",
@@ -62,6 +79,7 @@ __all__ = [
     "Profile",
     "ProfileSettings",
     "RunListener",
+    "RunMemory",
     "RunOptions",
     "RunRecord",
     "Runner",
@@ -72,6 +90,7 @@ __all__ = [
     "TrackingFactory",
     "TransportChannelFactory",
     "UsageError",
+    "Wait",
     "bundled_emulator",
     "compile_selection",
     "describe_error",

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from conformance.checks._findings import Deviation, Note
+from conformance.engine._memory import Blocker
 
 if TYPE_CHECKING:
     from conformance.engine._context import CaseContext
@@ -23,8 +24,15 @@ class Outcome(enum.StrEnum):
     DEVIATION = "deviation"
     EXPECTED_DEVIATION = "expected-deviation"
     INFORMATIONAL = "informational"
+    BLOCKED = "blocked"
     SKIPPED = "skipped"
     ERROR = "error"
+
+
+#: Outcomes that are a verdict on the endpoint: only these count a requirement as exercised.
+VERDICT_OUTCOMES = frozenset(
+    {Outcome.PASSED, Outcome.DEVIATION, Outcome.EXPECTED_DEVIATION, Outcome.INFORMATIONAL}
+)
 
 
 @dataclass(frozen=True)
@@ -75,6 +83,11 @@ class CaseResult:
         return self.outcome is not Outcome.SKIPPED
 
     @property
+    def reached_verdict(self) -> bool:
+        """True when the case judged the endpoint (not errored, blocked or skipped)."""
+        return self.outcome in VERDICT_OUTCOMES
+
+    @property
     def unexpected_deviations(self) -> tuple[Deviation, ...]:
         return tuple(d for d, known in zip(self.deviations, self.expected, strict=True) if not known)
 
@@ -85,6 +98,14 @@ class SkipCase(Exception):
     def __init__(self, reason: str) -> None:
         super().__init__(reason)
         self.reason = reason
+
+
+class CaseBlocked(Exception):
+    """The endpoint's own deviation in a shared set-up keeps the case from its precondition."""
+
+    def __init__(self, blocker: Blocker) -> None:
+        super().__init__(blocker.describe())
+        self.blocker = blocker
 
 
 class SuiteError(Exception):

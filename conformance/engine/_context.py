@@ -8,10 +8,12 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, NoReturn
 
 from conformance.checks._findings import Deviation, Finding, Note
-from conformance.engine._case import CaseDeadlineExceeded, SkipCase, SuiteError
+from conformance.engine._case import CaseBlocked, CaseDeadlineExceeded, SkipCase, SuiteError
 from conformance.engine._channels import ChannelFactory
 from conformance.engine._guard import MotionGuard
+from conformance.engine._memory import Blocker, RunMemory
 from conformance.engine._options import RunOptions, Target
+from conformance.engine._waits import WAIT_SECONDS, Wait
 from conformance.transcript import Recorder
 from conformance.transport import LinkError
 
@@ -46,12 +48,14 @@ class ControlSession:
         guard: MotionGuard,
         timeout: float,
         on_banner: Callable[[Any], None] | None = None,
+        memory: RunMemory | None = None,
     ) -> None:
         self._factory = factory
         self._recorder = recorder
         self._guard = guard
         self._timeout = timeout
         self._on_banner = on_banner
+        self.memory = memory if memory is not None else RunMemory()
         self._channel: ControlChannel | None = None
         self._lock = threading.RLock()
 
@@ -80,7 +84,14 @@ class ControlSession:
         deadline = time.monotonic() + self._timeout
         pause = 0.02
         while True:
-            channel = self._factory.open_control(self._recorder, self._guard.fork(), self._timeout)
+            # An endpoint that sent no banner before is not waited for again: what it sends still lands
+            # in the channel's messages, and PROTO-BANNER is judged by its own case.
+            read_banner = not self.memory.banner_missing
+            channel = self._factory.open_control(
+                self._recorder, self._guard.fork(), self._timeout, read_banner
+            )
+            if getattr(channel, "banner_missing", False) is True:
+                self.memory.banner_missing = True
             if _banner_code(channel) != ANOTHER_USER_CONNECTED:
                 return channel
             _close_quietly(channel)
@@ -89,12 +100,55 @@ class ControlSession:
             threading.Event().wait(pause)
             pause = min(pause * 2, 0.5)
 
+    def probe_alive(self, timeout: float) -> str | None:
+        """Is the endpoint alive? How it answered (one line), or None when nothing answered.
+
+        First the shared session, if it is still open: ``GetStatusRobot()`` and any message after it.
+        Then a fresh control connection (the session is dropped first: a robot takes one control client,
+        §3.1.1): any first message — the [3000] banner, even a [3001] refusal — proves it alive.
+        """
+        channel = self._channel
+        if channel is not None and not _lost(channel):
+            try:
+                mark = channel.send("GetStatusRobot()")
+                answer = channel.wait_for(lambda _message: True, timeout=timeout, since=mark)
+            except Exception:  # any failure here only means: not proven alive this way
+                pass
+            else:
+                self.memory.failed_probes = 0
+                return f"it answered GetStatusRobot() on the control connection ({_shown(answer)})"
+        self.drop()
+        try:
+            fresh = self._factory.open_control(self._recorder, self._guard.fork(), timeout, False)
+        except Exception:  # a connection that cannot be made proves nothing alive
+            self.memory.failed_probes += 1
+            return None
+        try:
+            first = fresh.wait_for(lambda _message: True, timeout=timeout)
+        except Exception:  # nothing came, or the connection broke: not alive this way
+            self.memory.failed_probes += 1
+            return None
+        finally:
+            _close_quietly(fresh)
+        self.memory.failed_probes = 0
+        return f"a new control connection got {_shown(first)}"
+
     def drop(self) -> None:
         """Close the session (if any); the next use reconnects."""
         with self._lock:
             channel, self._channel = self._channel, None
         if channel is not None:
             _close_quietly(channel)
+
+
+def _shown(received: Any) -> str:
+    """A received message as the report shows it: ``[2007][0,0,…]`` (cut short), or its raw bytes."""
+    code, body = getattr(received, "code", None), getattr(received, "body", None)
+    if isinstance(code, int):
+        text = f"[{code:04d}][{body}]"
+    else:
+        text = repr(getattr(received, "raw", b""))
+    return text if len(text) <= 80 else text[:77] + "..."
 
 
 def _banner_code(channel: Any) -> int | None:
@@ -112,6 +166,15 @@ def _lost(channel: Any) -> bool:
         if isinstance(value, bool):
             return value
     return False
+
+
+#: The set-up goal of every case that needs a monitoring connection.
+MONITOR_PORT_GOAL = "monitoring-port"
+
+
+def _section(specs: Any, requirement: str) -> str:
+    found = getattr(specs, "requirements", {}).get(requirement)
+    return str(getattr(found, "section", "")) if found is not None else ""
 
 
 class CaseContext:
@@ -161,6 +224,45 @@ class CaseContext:
         """A wait of ``seconds`` under the standard profile, scaled and capped by the case deadline."""
         return max(0.001, min(self.options.scaled(seconds), self.remaining()))
 
+    def wait(self, kind: Wait) -> float:
+        """The deadline of a wait of ``kind`` (the table of :mod:`conformance.engine._waits`), scaled."""
+        return self.timeout(WAIT_SECONDS[kind])
+
+    # ------------------------------------------------------------------ the endpoint across cases
+    @property
+    def memory(self) -> RunMemory:
+        """What the run learnt about the endpoint so far (blockers, barrier, once-only findings)."""
+        return self._session.memory
+
+    def probe_alive(self) -> str | None:
+        """Ask the endpoint whether it is alive: how it answered, or None (see ControlSession)."""
+        self._check_alive()
+        if self.options.dry_run:
+            return None
+        return self._session.probe_alive(self.timeout(WAIT_SECONDS[Wait.LIVENESS]))
+
+    def check_blocked(self, goal: str) -> None:
+        """End the case ``blocked`` when an earlier case found ``goal`` unreachable on this endpoint."""
+        blocker = self.memory.blocker(goal)
+        if blocker is not None:
+            raise CaseBlocked(blocker)
+
+    def block(self, goal: str, requirement: str, reason: str) -> NoReturn:
+        """``goal`` cannot be reached because of the endpoint: remember it for the run, end the case.
+
+        The deviation that explains it is reported by the caller (in this case); later cases that need
+        ``goal`` end ``blocked`` at once, naming this case.
+        """
+        blocker = self.memory.block(goal, Blocker(requirement, reason, self.case_id))
+        raise CaseBlocked(blocker)
+
+    def report_once(self, key: str, *findings: Finding) -> bool:
+        """Report ``findings`` the first time ``key`` is reported in the run (shared paths)."""
+        if not self.memory.first_time(key):
+            return False
+        self.report(*findings)
+        return True
+
     # ------------------------------------------------------------------ channels
     def _check_alive(self) -> None:
         if self._expired is not None:
@@ -209,15 +311,38 @@ class CaseContext:
         it is and the case judges what it got.
         """
         self._check_alive()
-        channel: MonitoringChannel = self._own(
-            self._factory.open_monitor(self.recorder, self.connect_timeout)
-        )
+        self.check_blocked(MONITOR_PORT_GOAL)
+        try:
+            opened = self._factory.open_monitor(self.recorder, self.connect_timeout)
+        except LinkError as error:
+            self._monitor_port_refused(error)
+        channel: MonitoringChannel = self._own(opened)
         if await_first and not self.options.dry_run:
             try:
                 channel.wait_for(lambda _message: True, timeout=self.connect_timeout)
             except LinkError:
                 pass
         return channel
+
+    def _monitor_port_refused(self, error: LinkError) -> NoReturn:
+        """The monitoring port cannot be connected: the endpoint's deviation if its control port still
+        answers (§3.1.2: the robot serves port 10001), else the link's failure."""
+        alive = self.probe_alive()
+        if alive is None:
+            raise error
+        self.report_once(
+            "monitor-port",
+            Deviation(
+                "PROTO-MONITOR-PORT",
+                _section(self.specs, "PROTO-MONITOR-PORT"),
+                f"a connection to the monitoring port {self.target.monitor_port}",
+                f"{error}; yet the endpoint is alive: {alive}",
+                "the monitoring port refuses connections while the control port answers",
+            ),
+        )
+        self.block(
+            MONITOR_PORT_GOAL, "PROTO-MONITOR-PORT", f"the monitoring port refuses connections ({error})"
+        )
 
     def stimulus(self) -> StimulusChannel:
         """The stimulus channel of the case (opened once, closed at case end); skips without a port."""

@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import signal
 import socket
 import sys
+import threading
 from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn, TextIO
@@ -18,7 +20,15 @@ from conformance.engine._baseline import Baseline, BaselineError, load_baseline
 from conformance.engine._case import Case, Outcome, SuiteError
 from conformance.engine._channels import DryChannelFactory, DryLog, TransportChannelFactory, describe_error
 from conformance.engine._options import Profile, RunOptions, Target, velocity_percent
-from conformance.engine._runner import EXIT_ERROR, EXIT_OK, Runner, RunRecord
+from conformance.engine._runner import (
+    EXIT_ERROR,
+    EXIT_OK,
+    Runner,
+    RunRecord,
+    Terminated,
+    interruption,
+    signal_name,
+)
 from conformance.engine._select import SelectionError, select_cases
 
 if TYPE_CHECKING:
@@ -60,7 +70,20 @@ def _options(args: argparse.Namespace, emulated: bool) -> RunOptions:
         seed=int(getattr(args, "seed", 0) or 0),
         velocity_percent=velocity,
         dry_run=bool(getattr(args, "dry_run", False)),
+        max_duration_s=_max_duration(getattr(args, "max_duration", None)),
     )
+
+
+def _max_duration(value: object) -> float | None:
+    if value is None:
+        return None
+    try:
+        seconds = float(str(value))
+    except ValueError:
+        raise UsageError(f"--max-duration: not a number of seconds: {value!r}") from None
+    if not seconds > 0:
+        raise UsageError(f"--max-duration: must be more than 0 s, not {seconds:g}")
+    return seconds
 
 
 def _baseline(args: argparse.Namespace) -> Baseline:
@@ -218,6 +241,28 @@ def _dry_run_cases(args: argparse.Namespace, specs: Any, cases: Sequence[Case], 
 
 
 @contextlib.contextmanager
+def _sigterm_interrupts() -> Iterator[None]:
+    """While the run goes on, SIGTERM stops it as Ctrl-C does: the report says ``interrupted`` and the
+    capture is written (a CI job that times out sends SIGTERM)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def terminate(signum: int, frame: object) -> None:
+        raise Terminated()
+
+    previous = signal.signal(signal.SIGTERM, terminate)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _printable(text: str) -> str:
+    return "".join(ch if ch.isprintable() else f"\\x{ord(ch):02x}" for ch in text)
+
+
+@contextlib.contextmanager
 def bundled_emulator(**config: Any) -> Iterator[Target]:
     """The reference emulator on free loopback ports, as the run's target (``run`` without --target, the
     pytest plugin, the mutants). ``config`` overrides :class:`EmulatorConfig` fields (e.g. a mutant's
@@ -282,16 +327,20 @@ def _live_run(
         record.select = getattr(args, "select", None)
         record.baseline = str(args.baseline) if getattr(args, "baseline", None) is not None else None
         try:
-            unreachable = runner.connect()
-            if unreachable is not None:
-                record.error = f"cannot reach {target.host}:{target.control_port}: {unreachable}"
-                err.write(f"{PROG}: error: {record.error}\n")
-            else:
-                runner.listeners.append(ConsoleProgress(err))
-            runner.run(cases, record)
-        except KeyboardInterrupt:
+            with _sigterm_interrupts():
+                unreachable = runner.connect()
+                if unreachable is not None:
+                    record.error = f"cannot reach {target.host}:{target.control_port}: {unreachable}"
+                    err.write(f"{PROG}: error: {record.error}\n")
+                else:
+                    for warning in target.warnings:  # said once, before the first case
+                        err.write(f"{PROG}: warning: {_printable(warning)}\n")
+                    runner.listeners.append(ConsoleProgress(err))
+                runner.run(cases, record)
+        except KeyboardInterrupt as stop:
             record.interrupted = True
-            record.error = record.error or "the run was interrupted (Ctrl-C)"
+            record.interrupted_by = signal_name(stop)
+            record.error = record.error or f"the run was interrupted ({interruption(stop)})"
         finally:
             writer.write(record, final=True)
         print_summary(record, out, report_dir)

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+
+from conformance.engine._waits import RUN_BOUND_S
 
 
 class Profile(enum.StrEnum):
@@ -56,6 +58,14 @@ class RunOptions:
     velocity_percent: float = DEFAULT_REAL_VELOCITY_PERCENT
     dry_run: bool = False
     connect_timeout_s: float = 5.0
+    max_duration_s: float | None = None  # --max-duration; None: RUN_BOUND_S scaled by the profile
+
+    @property
+    def run_bound_s(self) -> float:
+        """The run ends by then, whatever the endpoint does (``_waits.RUN_BOUND_S``, README)."""
+        if self.max_duration_s is not None:
+            return self.max_duration_s
+        return self.scaled(RUN_BOUND_S)
 
     @property
     def examples(self) -> int:
@@ -82,6 +92,9 @@ class Target:
     emulated: bool = False
     banner: str | None = None
     firmware: str | None = None
+    #: What the first connection told about the endpoint that the run must say once, at the start
+    #: (no banner, another robot model, a firmware the specs do not cover).
+    warnings: list[str] = field(default_factory=list)
 
     @property
     def is_emulator(self) -> bool:

@@ -20,14 +20,27 @@ from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from typing import TYPE_CHECKING, Any, Protocol
 
+from conformance.checks._findings import Deviation, merge_findings
 from conformance.engine._baseline import Baseline
-from conformance.engine._case import Case, CaseResult, DryRunStop, Outcome, SkipCase, SuiteError
+from conformance.engine._case import (
+    VERDICT_OUTCOMES,
+    Case,
+    CaseBlocked,
+    CaseDeadlineExceeded,
+    CaseResult,
+    DryRunStop,
+    Outcome,
+    SkipCase,
+    SuiteError,
+)
 from conformance.engine._channels import ChannelFactory, TrackingFactory, describe_error
 from conformance.engine._context import CaseContext, ControlSession
 from conformance.engine._guard import MotionGuard, motion_command_names
+from conformance.engine._memory import RunMemory
 from conformance.engine._options import RunOptions, Target
+from conformance.engine._waits import WAIT_SECONDS, Wait
 from conformance.transcript import Recorder
-from conformance.transport import LinkError
+from conformance.transport import DeadlineExceeded, LinkError
 
 if TYPE_CHECKING:
     from conformance.spec import SpecSet
@@ -39,7 +52,13 @@ EXIT_ERROR = 2
 #: After the deadline the case's channels are closed; this long more is given for its thread to end.
 DEADLINE_GRACE_S = 2.0
 
-_VERSION = re.compile(r"(\d+(?:\.\d+){2,})")
+#: The firmware version in a banner: "v" then major.minor.patch[.build] ("Connected to MCS500 R1
+#: v11.1.4"). The "v" is required: a bare dotted number in a third-party banner is as likely an address.
+_VERSION = re.compile(r"(?<![\w.])v(\d+\.\d+\.\d+(?:\.\d+)?)(?![\w.]*\d)")
+#: A model name in a banner ("Connected to Meca500 R3 v9.1.0").
+_MODEL = re.compile(r"Connected to\s+([A-Za-z]+[0-9]+)", re.IGNORECASE)
+#: Liveness probes in a row that get no answer before the endpoint is taken as gone.
+GONE_AFTER_FAILED_PROBES = 2
 
 
 @dataclass
@@ -57,6 +76,7 @@ class RunRecord:
     finished_monotonic: float | None = None
     error: str | None = None  # the run as a whole failed (unreachable endpoint, interrupted …)
     interrupted: bool = False
+    interrupted_by: str | None = None  # "SIGINT" (Ctrl-C) or "SIGTERM"
     select: str | None = None
     baseline: str | None = None
 
@@ -76,9 +96,11 @@ class RunRecord:
         return counts
 
     def exercised_requirements(self) -> set[str]:
+        """Requirements on which a case reached a verdict (never those of errored, blocked, skipped)."""
         exercised: set[str] = set()
         for result in self.results:
-            exercised |= result.exercised
+            if result.reached_verdict:
+                exercised |= result.exercised
         return exercised
 
     def exit_code(self) -> int:
@@ -138,28 +160,78 @@ class Runner:
         self.guard = MotionGuard(
             motion_command_names(commands.values()), allowed=target.emulated or options.allow_motion
         )
+        self.memory = RunMemory()
         self.session = ControlSession(
-            self.factory, self.recorder, self.guard, options.connect_timeout_s, on_banner=self._learn_banner
+            self.factory,
+            self.recorder,
+            self.guard,
+            options.connect_timeout_s,
+            on_banner=self._learn_banner,
+            memory=self.memory,
         )
         self.unreachable: str | None = None
+        self._bound_at: float | None = None  # time.monotonic() by which the run ends (set at start)
 
     # ------------------------------------------------------------------ endpoint
     def _learn_banner(self, channel: Any) -> None:
+        """Banner, firmware and what must be said once: no banner, another model, uncovered firmware."""
+        if self.target.banner is not None or any("banner" in w for w in self.target.warnings):
+            return
         try:
             banner = channel.banner
         except Exception:
             return
+        if banner is None:
+            if getattr(channel, "banner_missing", False):
+                self.target.warnings.append(
+                    "the endpoint sent no [3000] banner on the control connection (PROTO-BANNER); "
+                    "the run goes on with what it answers"
+                )
+            return
         text = getattr(banner, "body", None)
         code = getattr(banner, "code", None)
         if text is None:
+            raw = getattr(banner, "raw", b"")
+            self.target.banner = repr(raw)[:120]
+            self.target.warnings.append(
+                f"the first message of the control connection is not a message: {raw!r:.80}"
+            )
             return
         self.target.banner = f"[{code:04d}][{text}]" if isinstance(code, int) else str(text)
-        match = _VERSION.search(str(text))
-        if match is not None and self.target.firmware is None:
-            self.target.firmware = match.group(1)
+        if code != 3000:
+            self.target.warnings.append(
+                f"the first message is not the [3000] banner: {self.target.banner:.100}"
+            )
+            return
+        self._judge_banner_identity(str(text))
+
+    def _judge_banner_identity(self, text: str) -> None:
+        version = _VERSION.search(text)
+        if version is not None and self.target.firmware is None:
+            self.target.firmware = version.group(1)
+        profile = getattr(self.specs, "robot", None)
+        expected_model = str(getattr(profile, "product_type", None) or getattr(profile, "model", "") or "")
+        model = _MODEL.search(text)
+        if model is not None and expected_model and model.group(1).lower() != expected_model.lower():
+            self.target.warnings.append(
+                f"the banner names the model {model.group(1)}; the specs are written for {expected_model}: "
+                "expect deviations where the models differ"
+            )
+        firmware = getattr(profile, "firmware", None)
+        manual = str(firmware.get("manual_firmware", "")) if isinstance(firmware, dict) else ""
+        if version is not None and manual and version.group(1).split(".")[0] != manual.split(".")[0]:
+            self.target.warnings.append(
+                f"the banner names firmware {version.group(1)}; the specs follow firmware "
+                f"{manual.split('.')[0]}.x (manual {manual})"
+            )
 
     def connect(self) -> str | None:
-        """Open the shared session now; return why the endpoint cannot be reached, or None."""
+        """Open the shared session now; return why the endpoint cannot be reached, or None.
+
+        "Cannot be reached" means no TCP connection could be made (or it was closed before anything
+        came): an endpoint that accepts and stays silent is reached, and judged by the cases.
+        """
+        self.start_clock()
         try:
             self.session.get()
         except Exception as error:
@@ -167,11 +239,23 @@ class Runner:
             return self.unreachable
         return None
 
+    def start_clock(self) -> None:
+        """Start the run's bound (``RunOptions.run_bound_s``) if it is not running yet."""
+        if self._bound_at is None:
+            self._bound_at = time.monotonic() + self.options.run_bound_s
+
+    @property
+    def bound_reached(self) -> bool:
+        return self._bound_at is not None and time.monotonic() >= self._bound_at
+
     def close(self) -> None:
         self.session.drop()
 
     # ------------------------------------------------------------------ cases
     def new_context(self, case: Case, started: float) -> CaseContext:
+        deadline = started + self.options.scaled(case.budget_s)
+        if self._bound_at is not None:
+            deadline = min(deadline, self._bound_at)
         return CaseContext(
             case_id=case.id,
             specs=self.specs,
@@ -181,7 +265,7 @@ class Runner:
             factory=self.factory,
             session=self.session,
             guard=self.guard,
-            deadline=started + self.options.scaled(case.budget_s),
+            deadline=deadline,
         )
 
     def execute(self, case: Case, context: CaseContext) -> _Execution:
@@ -220,11 +304,28 @@ class Runner:
 
     def run_case(self, case: Case) -> CaseResult:
         """Run one case and classify how it ended."""
+        self.start_clock()
         started = time.monotonic()
         mark = self.recorder.mark()
         context = self.new_context(case, started)
         if self.unreachable is None and self.factory.endpoint_gone:
             self.unreachable = f"the endpoint is gone ({self.factory.last_failure})"
+        if self.unreachable is None and self.memory.failed_probes >= GONE_AFTER_FAILED_PROBES:
+            self.unreachable = (
+                f"the endpoint stopped answering: {GONE_AFTER_FAILED_PROBES} liveness probes in a row "
+                "(GetStatusRobot, a new control connection) got nothing"
+            )
+        if self.bound_reached and not self.options.dry_run:
+            return self._result(
+                case,
+                Outcome.ERROR,
+                started,
+                mark,
+                context,
+                f"not run: the run reached its bound of {self.options.run_bound_s:g} s "
+                "(--max-duration; the endpoint is too slow or too silent to finish in it)",
+                ran=False,
+            )
         if self.unreachable is not None:
             try:
                 context.require(*sorted(case.needs))
@@ -243,7 +344,13 @@ class Runner:
         if execution.timed_out:  # execute() has closed the case's channels and dropped the session
             budget = self.options.scaled(case.budget_s)
             reason = f"deadline exceeded: the case ran past its time budget of {budget:g} s"
+            if self.bound_reached:
+                reason = f"deadline exceeded: the run reached its bound of {self.options.run_bound_s:g} s"
             return self._result(case, Outcome.ERROR, started, mark, context, reason, detail=execution.detail)
+        if isinstance(escaped, CaseBlocked):
+            return self._blocked(case, started, mark, context, escaped)
+        if isinstance(escaped, DeadlineExceeded) and not isinstance(escaped, CaseDeadlineExceeded):
+            return self._silence(case, started, mark, context, escaped, execution.detail)
         if isinstance(escaped, SkipCase):
             return self._result(
                 case, Outcome.SKIPPED, started, mark, context, reason=escaped.reason, ran=False
@@ -257,6 +364,50 @@ class Runner:
             return self._result(
                 case, Outcome.ERROR, started, mark, context, _error_reason(escaped), execution.detail
             )
+        return self._verdict(case, started, mark, context)
+
+    def _blocked(
+        self, case: Case, started: float, mark: int, context: CaseContext, blocked: CaseBlocked
+    ) -> CaseResult:
+        """The endpoint's deviation in a shared set-up stopped the case.
+
+        The case in which the deviation was found reports it (outcome ``deviation``, saying it could
+        not go on); every later case that needs the same set-up is ``blocked``, naming that case.
+        """
+        if context.deviations:
+            result = self._verdict(case, started, mark, context)
+            return _with_reason(result, f"could not go on: {blocked.blocker.describe()}")
+        return self._result(case, Outcome.BLOCKED, started, mark, context, blocked.blocker.describe())
+
+    def _silence(
+        self,
+        case: Case,
+        started: float,
+        mark: int,
+        context: CaseContext,
+        silence: DeadlineExceeded,
+        detail: str,
+    ) -> CaseResult:
+        """A required message did not come: the endpoint's deviation if it is alive, else a link error."""
+        if self.options.dry_run:
+            return self._result(case, Outcome.ERROR, started, mark, context, _error_reason(silence), detail)
+        self.session.drop()  # whatever the case waited for may still come: start the next case afresh
+        alive = self.session.probe_alive(self.options.scaled(WAIT_SECONDS[Wait.LIVENESS]))
+        if alive is None:
+            reason = f"{_error_reason(silence)}; the endpoint did not answer the liveness probe either"
+            return self._result(case, Outcome.ERROR, started, mark, context, reason, detail)
+        requirement = silence.requirement or (case.requirements[0] if case.requirements else case.id)
+        found = getattr(self.specs, "requirements", {}).get(requirement)
+        context.report(
+            Deviation(
+                requirement,
+                str(getattr(found, "section", case.section)),
+                f"{silence.awaited} within {silence.timeout:g} s",
+                f"nothing came; the endpoint is alive: {alive}",
+                f"expected {silence.awaited} within {silence.timeout:g} s; nothing came; the endpoint "
+                "answered the liveness probe",
+            )
+        )
         return self._verdict(case, started, mark, context)
 
     def _verdict(self, case: Case, started: float, mark: int, context: CaseContext) -> CaseResult:
@@ -286,7 +437,9 @@ class Runner:
         deviations: tuple[Any, ...] | None = None,
         expected: tuple[bool, ...] | None = None,
     ) -> CaseResult:
-        found = tuple(context.deviations) if deviations is None else deviations
+        found = merge_findings(tuple(context.deviations) if deviations is None else deviations)
+        if expected is not None and len(expected) != len(found):
+            expected = tuple(self.baseline.expects(case.id, d.requirement) for d in found)
         return CaseResult(
             case_id=case.id,
             title=case.title,
@@ -296,11 +449,15 @@ class Runner:
             duration_s=time.monotonic() - started,
             deviations=found,
             expected=expected if expected is not None else tuple(False for _ in found),
-            notes=tuple(context.notes),
+            notes=merge_findings(tuple(context.notes)),
             reason=reason,
             detail=detail,
             markers=case.markers,
-            exercised=frozenset(case.requirements) | frozenset(context.exercised) if ran else frozenset(),
+            exercised=(
+                frozenset(case.requirements) | frozenset(context.exercised)
+                if ran and outcome in VERDICT_OUTCOMES
+                else frozenset()
+            ),
             transcript_span=(mark, self.recorder.mark()),
         )
 
@@ -326,19 +483,20 @@ class Runner:
                     listener.case_started(run, case, index)
                 try:
                     result = self.run_case(case)
-                except KeyboardInterrupt:
+                except KeyboardInterrupt as stop:
                     result = CaseResult(
                         case.id, case.title, case.requirements, case.section, Outcome.ERROR, 0.0,
-                        reason="the run was interrupted (Ctrl-C)", markers=case.markers,
+                        reason=f"the run was interrupted ({interruption(stop)})", markers=case.markers,
                     )  # fmt: skip
                     run.results.append(result)
                     raise
                 run.results.append(result)
                 for listener in self.listeners:
                     listener.case_finished(run, result, index)
-        except KeyboardInterrupt:
+        except KeyboardInterrupt as stop:
             run.interrupted = True
-            run.error = run.error or "the run was interrupted (Ctrl-C)"
+            run.interrupted_by = signal_name(stop)
+            run.error = run.error or f"the run was interrupted ({interruption(stop)})"
         finally:
             self.close()
             run.finished_monotonic = time.monotonic()
@@ -359,6 +517,28 @@ class Runner:
             for listener in self.listeners:
                 listener.run_finished(run)
         return run
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, turned into an interruption so that the run ends as on Ctrl-C: report, junit, pcap."""
+
+    signal_name = "SIGTERM"
+
+
+def signal_name(stop: BaseException) -> str:
+    return str(getattr(stop, "signal_name", "SIGINT"))
+
+
+def interruption(stop: BaseException) -> str:
+    """How the run was stopped, for a reason line: "Ctrl-C" or "SIGTERM"."""
+    name = signal_name(stop)
+    return "Ctrl-C" if name == "SIGINT" else name
+
+
+def _with_reason(result: CaseResult, reason: str) -> CaseResult:
+    from dataclasses import replace
+
+    return replace(result, reason=reason)
 
 
 def _error_reason(error: BaseException) -> str:

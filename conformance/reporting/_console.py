@@ -9,6 +9,13 @@ from typing import TextIO
 from conformance.engine import Case, CaseResult, Outcome, RunRecord
 
 _WIDTH = 110
+#: Terminal control characters an endpoint's text may carry (ANSI escapes, bells): never printed raw.
+_CONTROL = {code: f"\\x{code:02x}" for code in [*range(0x00, 0x20), 0x7F] if code not in (0x0A,)}
+
+
+def _printable(text: str) -> str:
+    """``text`` with every control character escaped, so an endpoint cannot drive the terminal."""
+    return text.translate(_CONTROL)
 
 
 class ConsoleProgress:
@@ -27,7 +34,7 @@ class ConsoleProgress:
 
     def case_finished(self, run: RunRecord, result: CaseResult, index: int) -> None:
         line = f"[{index}/{len(run.cases)}] {result.case_id} {result.outcome.value}"
-        if result.outcome in (Outcome.SKIPPED, Outcome.ERROR) and result.reason:
+        if result.outcome in (Outcome.SKIPPED, Outcome.ERROR, Outcome.BLOCKED) and result.reason:
             line += f" ({result.reason})"
         keep = result.outcome in (Outcome.DEVIATION, Outcome.ERROR) or not self.live
         self._line(line, final=keep)
@@ -38,6 +45,7 @@ class ConsoleProgress:
             self.stream.flush()
 
     def _line(self, text: str, *, final: bool) -> None:
+        text = _printable(text)
         if self.live:
             self.stream.write("\r\x1b[K" + text[:_WIDTH] + ("\n" if final else ""))
         else:
@@ -58,7 +66,9 @@ def summary_text(record: RunRecord, report_dir: Path | None = None) -> str:
         f"meca-conformance: {len(record.results)} cases against {target} in {record.duration_s:.1f} s"
     )
     if record.target.banner:
-        lines.append(f"banner: {record.target.banner}")
+        lines.append(f"banner: {_printable(record.target.banner)}")
+    for warning in record.target.warnings:
+        lines.append(f"warning: {_printable(warning)}")
     widths = [20, 6]
     lines.append(_row(["outcome", "cases"], widths))
     lines.append(_row(["-" * 20, "-" * 6], widths))
@@ -74,6 +84,8 @@ def summary_text(record: RunRecord, report_dir: Path | None = None) -> str:
         for result in deviating:
             for deviation, known in zip(result.deviations, result.expected, strict=True):
                 requirement = deviation.requirement + (" (expected)" if known else "")
+                if deviation.count > 1:
+                    requirement += f" ×{deviation.count}"
                 lines.append(_row([result.case_id, requirement, deviation.section], widths))
                 for label, text in (
                     ("expected", deviation.expected),
@@ -82,6 +94,15 @@ def summary_text(record: RunRecord, report_dir: Path | None = None) -> str:
                 ):
                     wrapped = textwrap.wrap(f"{label}: {text}", _WIDTH - 4, subsequent_indent="    ")
                     lines.extend(f"    {line}" for line in wrapped)
+    blocked = [r for r in record.results if r.outcome is Outcome.BLOCKED]
+    if blocked:
+        by_reason: dict[str, int] = {}
+        for result in blocked:
+            by_reason[result.reason] = by_reason.get(result.reason, 0) + 1
+        lines.append("")
+        lines.append(f"blocked ({len(blocked)}; a deviation above kept them from their set-up):")
+        for reason, count in sorted(by_reason.items(), key=lambda item: -item[1]):
+            lines.append(f"  {count:4d} × {reason}"[:_WIDTH])
     errors = [r for r in record.results if r.outcome is Outcome.ERROR]
     if errors:
         lines.append("")
@@ -96,7 +117,7 @@ def summary_text(record: RunRecord, report_dir: Path | None = None) -> str:
     if report_dir is not None:
         lines.append("")
         lines.append(f"report: {report_dir}/report.json, junit.xml, capture.pcap")
-    return "\n".join(lines) + "\n"
+    return _printable("\n".join(lines)) + "\n"
 
 
 def print_summary(record: RunRecord, stream: TextIO, report_dir: Path | None = None) -> None:

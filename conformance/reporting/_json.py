@@ -24,6 +24,7 @@ SUMMARY_KEYS: dict[Outcome, str] = {
     Outcome.SKIPPED: "skipped",
     Outcome.ERROR: "errors",
     Outcome.INFORMATIONAL: "informational",
+    Outcome.BLOCKED: "blocked",
 }
 
 
@@ -51,11 +52,20 @@ def _case_entry(result: CaseResult) -> dict[str, Any]:
                 "observed": deviation.observed,
                 "message": deviation.message,
                 "expected_deviation": known,
+                "count": deviation.count,
+                "last_observed": deviation.last_observed or None,
             }
             for deviation, known in zip(result.deviations, result.expected, strict=True)
         ],
         "notes": [
-            {"requirement": n.requirement, "section": n.section, "observed": n.observed, "message": n.message}
+            {
+                "requirement": n.requirement,
+                "section": n.section,
+                "observed": n.observed,
+                "message": n.message,
+                "count": n.count,
+                "last_observed": n.last_observed or None,
+            }
             for n in result.notes
         ],
         "reason": result.reason or None,
@@ -95,7 +105,9 @@ def build_report(record: RunRecord, tally: WireTally | None = None) -> dict[str,
             "baseline": record.baseline,
             "complete": record.complete,
             "interrupted": record.interrupted,
+            "interrupted_by": record.interrupted_by,
             "exit_code": record.exit_code(),
+            "bound_s": options.run_bound_s,
         },
         "target": {
             "host": target.host,
@@ -105,6 +117,7 @@ def build_report(record: RunRecord, tally: WireTally | None = None) -> dict[str,
             "banner": target.banner,
             "firmware": target.firmware,
             "emulated": target.emulated,
+            "warnings": list(target.warnings),
         },
         "summary": summary,
         "cases": [_case_entry(result) for result in record.results],

@@ -49,7 +49,7 @@ def build_junit(record: RunRecord) -> ElementTree.ElementTree[ElementTree.Elemen
         tests=str(len(record.results) + refused),
         failures=str(counts[Outcome.DEVIATION]),
         errors=str(counts[Outcome.ERROR] + refused),
-        skipped=str(counts[Outcome.SKIPPED]),
+        skipped=str(counts[Outcome.SKIPPED] + counts[Outcome.BLOCKED]),
         time=f"{record.duration_s:.3f}",
         timestamp=record.started_at.isoformat(timespec="seconds"),
         hostname=record.target.host,
@@ -81,6 +81,9 @@ def build_junit(record: RunRecord) -> ElementTree.ElementTree[ElementTree.Elemen
             error.text = "\n".join(part for part in (result.reason, result.detail) if part)
         elif result.outcome is Outcome.SKIPPED:
             ElementTree.SubElement(case, "skipped", message=result.reason)
+        elif result.outcome is Outcome.BLOCKED:
+            # Neither a pass nor an error: the deviation that blocks it fails its own test case.
+            ElementTree.SubElement(case, "skipped", type="blocked", message=result.reason)
         elif result.outcome in (Outcome.INFORMATIONAL, Outcome.EXPECTED_DEVIATION):
             ElementTree.SubElement(case, "system-out").text = f"{result.outcome.value}\n{text}"
     if record.error is not None:

@@ -332,7 +332,7 @@ def queue_full(driver: Driver, planner: MotionPlanner) -> None:
         link = driver.control
         mark = link.mark()
         link.send_raw(b"Delay(0.001)\x00" * (capacity + 5))
-        window = link.barrier(timeout=driver.wait_s(30.0), since=mark)
+        window = driver.barrier(mark, timeout=30.0)
         full = [m for m in window if m.code == 1000]
         driver.judge_payloads(full[:1], ())
         _expect(

@@ -367,7 +367,7 @@ def empty_frame_case(specs: SpecSet) -> Case:
         driver = Driver(ctx)
         driver.known_state(activated=None)
         mark = driver.control.send_raw(b"\x00")
-        window = driver.control.barrier(timeout=driver.wait_s(), since=mark)
+        window = driver.barrier(mark)
         codes = [m.code for m in window]
         if codes not in ([], [1001]):
             driver.report(

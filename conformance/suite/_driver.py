@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Collection, Iterable, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NoReturn
 
 from conformance.checks import (
     STATUS_FIELDS,
@@ -24,7 +24,7 @@ from conformance.checks import (
     soften_open,
     values_of,
 )
-from conformance.engine import SuiteError
+from conformance.engine import WAIT_SECONDS, BarrierMode, SuiteError, Wait
 from conformance.protocol import RobotMessage
 from conformance.transcript import TranscriptEntry
 from conformance.transport import DeadlineExceeded, ReceivedMessage
@@ -38,10 +38,16 @@ if TYPE_CHECKING:
 ASYNCHRONOUS_CODES = frozenset(
     {3004, 3012, 3030, 3040, 2226, 2227, 2230, 3028, 3048, 2182, 2183, 3032, *range(3069, 3088)}
 )
-#: Default wait for a reply or a barrier (standard profile, seconds).
-REPLY_WAIT_S = 5.0
+#: Default wait for a reply or a barrier (standard profile, seconds; engine/_waits.py is the table).
+REPLY_WAIT_S = WAIT_SECONDS[Wait.REPLY]
 #: Activation and deactivation move brakes and power stages: a real robot takes a few seconds.
-ACTIVATION_WAIT_S = 15.0
+ACTIVATION_WAIT_S = WAIT_SECONDS[Wait.ACTIVATION]
+#: Set-up goals remembered for the run when the endpoint cannot be brought to them (RunMemory).
+STATUS_GOAL = "readable-status"
+ACTIVATED_GOAL = "activated"
+DEACTIVATED_GOAL = "deactivated"
+NO_ERROR_GOAL = "out-of-error"
+READY_GOAL = "ready-to-move"
 
 
 @dataclass(frozen=True)
@@ -103,6 +109,21 @@ def pick_reply(
         ):
             return received
     return None
+
+
+def _shown(received: ReceivedMessage) -> str:
+    if received.message is None:
+        return repr(received.raw[:60])
+    text = f"[{received.message.code:04d}][{received.message.body}]"
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
+def _status_text(values: dict[str, int]) -> str:
+    return ", ".join(f"{name}={value}" for name, value in values.items()) or "unreadable"
+
+
+def _activated(wanted: bool) -> Callable[[dict[str, int]], bool]:
+    return lambda values: values.get("as") == (1 if wanted else 0)
 
 
 def _leading_status(message: RobotMessage) -> dict[str, int]:
@@ -212,8 +233,9 @@ class Driver:
             mark = link.send(text)
         else:
             mark = link.send_raw(text.encode("ascii") + terminator)
+        own_status = 1 if command is not None and 2007 in command.replies else 0
         try:
-            window = link.barrier(timeout=self.wait_s(timeout), since=mark)
+            window = self.barrier(mark, timeout=timeout, channel=link, own_status=own_status)
         except DeadlineExceeded:
             window = link.since(mark)
             if pick_reply(window, candidates, background_codes(self.specs)) is None:
@@ -233,6 +255,88 @@ class Driver:
         if check_payload:
             self.judge_payloads(exchange.messages, exchange.transcript)
         return exchange
+
+    # ------------------------------------------------------------------ barrier
+    def barrier(
+        self,
+        since: int,
+        *,
+        timeout: float = REPLY_WAIT_S,
+        channel: ControlChannel | None = None,
+        own_status: int = 0,
+    ) -> list[ReceivedMessage]:
+        """Prove that nothing sent before is still pending; the messages from ``since`` up to the proof.
+
+        The barrier is ``SyncCmdQueue(n)`` → ``[2097][n]`` (RC › SyncCmdQueue). An endpoint that does
+        not answer it is told once (a deviation on CMD-SyncCmdQueue) and the run falls back to
+        ``GetStatusRobot()`` → ``[2007]`` (replies come in order, §3.1.1), or, when that is not answered
+        either, to a deadline on the first reply itself: one ignored command is not a single point of
+        failure for every case. ``own_status`` is how many [2007] the command before the barrier
+        answers itself (so the status barrier waits for the one after them).
+        """
+        link = channel if channel is not None else self.control
+        memory = self.ctx.memory
+        if memory.barrier is BarrierMode.SYNC:
+            try:
+                return link.barrier(timeout=self.wait_s(timeout), since=since)
+            except DeadlineExceeded as silence:
+                self._barrier_unanswered(link, silence)
+        if memory.barrier is BarrierMode.STATUS:
+            return self._status_barrier(link, since, timeout, own_status)
+        return self._reply_barrier(link, since, timeout)
+
+    def _barrier_unanswered(self, link: ControlChannel, silence: DeadlineExceeded) -> None:
+        """SyncCmdQueue went unanswered: find out whether GetStatusRobot is, pick the fallback, say so."""
+        mark = link.send("GetStatusRobot()")
+        try:
+            link.wait_for(lambda r: r.code == 2007, timeout=self.ctx.wait(Wait.LIVENESS), since=mark)
+            fallback = BarrierMode.STATUS
+        except DeadlineExceeded:
+            if not link.since(mark):
+                raise silence from None  # nothing answers at all: the engine asks whether it is alive
+            fallback = BarrierMode.REPLY
+        self.ctx.memory.barrier = fallback
+        section = self.specs.requirements["CMD-SyncCmdQueue"].section
+        self.ctx.report_once(
+            "barrier-SyncCmdQueue",
+            Deviation(
+                "CMD-SyncCmdQueue",
+                section,
+                silence.awaited,
+                f"nothing within {silence.timeout:g} s, while the endpoint answers other commands; "
+                f"the run falls back to the barrier {fallback.value}",
+                "SyncCmdQueue(n) is not answered with [2097][n] (RC › SyncCmdQueue)",
+            ),
+        )
+
+    def _status_barrier(
+        self, link: ControlChannel, since: int, timeout: float, own_status: int
+    ) -> list[ReceivedMessage]:
+        link.send("GetStatusRobot()")
+        wanted = own_status + 1
+        window = link.wait_until(
+            lambda messages: sum(1 for m in messages if m.code == 2007) >= wanted,
+            timeout=self.wait_s(timeout),
+            since=since,
+        )
+        seen = 0
+        for position, received in enumerate(window):
+            if received.code == 2007:
+                seen += 1
+                if seen == wanted:
+                    # The barrier's own [2007] is left out, as the [2097] marker is.
+                    return window[:position]
+        return window
+
+    def _reply_barrier(self, link: ControlChannel, since: int, timeout: float) -> list[ReceivedMessage]:
+        """No barrier the endpoint answers: the first reply after ``since``, under its deadline."""
+        background = background_codes(self.specs)
+        link.wait_for(
+            lambda r: r.code is None or (r.code not in ASYNCHRONOUS_CODES and r.code not in background),
+            timeout=self.wait_s(timeout),
+            since=since,
+        )
+        return link.since(since)
 
     def send(self, text: str) -> int:
         """Send without waiting (the caller waits for the event it expects); returns the channel mark."""
@@ -257,15 +361,33 @@ class Driver:
     def status(self) -> dict[str, int]:
         """The [2007] fields now (GetStatusRobot), as many as the reply has (judged by the status cases).
 
-        A robot whose status cannot be read at all fails the case (suite error): nothing can be judged.
+        A robot whose status cannot be read blocks the case (and every later one that needs the status):
+        nothing can be judged by state. That is the endpoint's deviation on CMD-GetStatusRobot when it
+        is alive, and the link's failure when it is not.
         """
-        exchange = self.exchange("GetStatusRobot()", check_payload=False)
+        self.ctx.check_blocked(STATUS_GOAL)
+        try:
+            exchange = self.exchange("GetStatusRobot()", check_payload=False)
+        except DeadlineExceeded as silence:
+            if self.ctx.probe_alive() is None:
+                raise
+            self._setup_failed(
+                STATUS_GOAL,
+                "CMD-GetStatusRobot",
+                "a [2007] reply to GetStatusRobot()",
+                f"nothing within {silence.timeout:g} s",
+            )
         for received in [exchange.reply, *reversed(exchange.messages)]:
             if received is not None and received.message is not None and received.message.code == 2007:
                 values = _leading_status(received.message)
                 if values:
                     return values
-        raise SuiteError(f"GetStatusRobot gave no readable [2007] status ({exchange.message})")
+        self._setup_failed(
+            STATUS_GOAL,
+            "CMD-GetStatusRobot",
+            "a [2007] reply to GetStatusRobot() with the status fields (§3.2.2)",
+            _shown(exchange.reply) if exchange.reply is not None else "no reply",
+        )
 
     def status_message(self) -> RobotMessage | None:
         exchange = self.exchange("GetStatusRobot()", check_payload=False)
@@ -281,47 +403,124 @@ class Driver:
         mark = self.send(text)
         return self.wait_for(lambda r: r.code in candidates, since=mark, timeout=timeout)
 
-    def activate(self) -> None:
-        reply = self.await_reply("ActivateRobot()", {2000}, ACTIVATION_WAIT_S)
-        if reply.code != 2000:
-            raise SuiteError(f"the robot did not activate: {reply.message}")
+    def _setup_failed(self, goal: str, requirement: str, expected: str, observed: str) -> NoReturn:
+        """The endpoint cannot be brought to ``goal``: one deviation, then this and later cases blocked."""
+        self.ctx.report_once(
+            f"setup-failed:{goal}",
+            Deviation(
+                requirement,
+                self._section(requirement),
+                expected,
+                observed,
+                f"the set-up shared by many cases could not reach '{goal}' on this endpoint",
+            ),
+        )
+        self.ctx.block(goal, requirement, f"expected {expected}; observed {observed}")
 
-    def deactivate(self) -> None:
-        reply = self.await_reply("DeactivateRobot()", {2004}, ACTIVATION_WAIT_S)
-        if reply.code != 2004:
-            raise SuiteError(f"the robot did not deactivate: {reply.message}")
+    def _section(self, requirement: str) -> str:
+        found = self.specs.requirements.get(requirement)
+        return found.section if found is not None else ""
 
-    def reset_error(self) -> None:
-        self.await_reply("ResetError()", {2005, 2006}, REPLY_WAIT_S)
+    def _setup_step(
+        self,
+        text: str,
+        success: Collection[int],
+        wait: Wait,
+        goal: str,
+        reached: Callable[[dict[str, int]], bool],
+        *,
+        judge_reply: bool = True,
+    ) -> dict[str, int]:
+        """Send a set-up command, take whatever reply comes (or none), then judge by the state it left.
 
-    def resume(self) -> None:
-        self.await_reply("ResumeMotion()", {2043}, REPLY_WAIT_S)
+        The state decides: when ``reached(status)`` holds the case goes on, and a wrong or missing reply
+        is recorded once for the run as a deviation on the command's own requirement; when it does not,
+        the set-up is blocked for the rest of the run (ActivateRobot answered [2001] must cost one wait,
+        not one per case).
+        """
+        self.ctx.check_blocked(goal)
+        command = self.command_spec(text)
+        requirement = command.id if command is not None else f"CMD-{text.split('(')[0]}"
+        candidates = set(success) | set(reply_candidates(self.specs, command) - ASYNCHRONOUS_CODES)
+        mark = self.send(text)
+        reply: ReceivedMessage | None
+        try:
+            reply = self.wait_for(lambda r: r.code in candidates, since=mark, timeout=WAIT_SECONDS[wait])
+        except DeadlineExceeded:
+            reply = None
+        values = self.status()
+        expected = "/".join(f"[{code}]" for code in sorted(success))
+        observed = "nothing" if reply is None else _shown(reply)
+        if not reached(values):
+            if reply is not None and command is not None and reply.code in command.errors:
+                # A documented refusal: the state before did not allow the command (a fault that
+                # cannot be reset, …). The suite's own state management failed, not the endpoint.
+                raise SuiteError(f"{text} was refused with {observed}: the set-up cannot reach '{goal}'")
+            self._setup_failed(
+                goal, requirement, f"{text} answered {expected} and reaching '{goal}'",
+                f"reply {observed}; status then {_status_text(values)}",
+            )  # fmt: skip
+        if judge_reply and (reply is None or reply.code not in success):
+            self.ctx.report_once(
+                f"setup-reply:{requirement}",
+                Deviation(
+                    requirement,
+                    self._section(requirement),
+                    f"{expected} in reply to {text}",
+                    f"{observed} (the robot reached '{goal}' all the same)",
+                    f"{text} during a set-up was not answered as documented",
+                ),
+            )
+        return values
 
-    def clear_motion(self) -> None:
-        self.await_reply("ClearMotion()", {2044}, REPLY_WAIT_S)
+    def activate(self) -> dict[str, int]:
+        return self._setup_step("ActivateRobot()", {2000}, Wait.ACTIVATION, ACTIVATED_GOAL, _activated(True))
+
+    def deactivate(self) -> dict[str, int]:
+        return self._setup_step(
+            "DeactivateRobot()", {2004}, Wait.ACTIVATION, DEACTIVATED_GOAL, _activated(False)
+        )
+
+    def reset_error(self) -> dict[str, int]:
+        return self._setup_step(
+            "ResetError()", {2005, 2006}, Wait.REPLY, NO_ERROR_GOAL, lambda v: v.get("es") != 1
+        )
+
+    def resume(self) -> dict[str, int]:
+        return self._setup_step("ResumeMotion()", {2043}, Wait.REPLY, READY_GOAL, lambda v: v.get("pm") != 1)
+
+    def clear_motion(self) -> dict[str, int]:
+        # ClearMotion empties the queue; whether it also pauses is judged by its own case.
+        return self._setup_step("ClearMotion()", {2044}, Wait.REPLY, READY_GOAL, lambda v: True)
 
     def known_state(self, activated: bool | None = True) -> dict[str, int]:
         """Bring the robot to a known state: no error, nothing queued, not paused, (de)activated.
 
         ResetError when in error; ClearMotion and ResumeMotion when paused or busy; ActivateRobot /
-        DeactivateRobot as ``activated`` asks (None: leave activation as it is).
+        DeactivateRobot as ``activated`` asks (None: leave activation as it is). Each step is judged by
+        the state it leaves (``_setup_step``); a goal the endpoint could not reach blocks the case.
         """
+        if activated is True:
+            self.ctx.check_blocked(ACTIVATED_GOAL)
+        elif activated is False:
+            self.ctx.check_blocked(DEACTIVATED_GOAL)
         values = self.status()
         if values.get("es") == 1:
-            self.reset_error()
+            values = self.reset_error()
         if activated is False and values.get("as") == 1:
-            self.deactivate()
+            values = self.deactivate()
         elif activated is True:
             if values.get("as") != 1:
-                self.activate()
-            values = self.status()
+                values = self.activate()
             if values.get("eob") == 0:
-                self.clear_motion()
+                values = self.clear_motion()
             if values.get("pm") == 1 or values.get("eob") == 0:
-                self.resume()
-        values = self.status()
+                values = self.resume()
         if activated is not None and values.get("as") != (1 if activated else 0):
-            raise SuiteError(f"the robot did not reach the state activated={activated}: {values}")
+            goal = ACTIVATED_GOAL if activated else DEACTIVATED_GOAL
+            text = "ActivateRobot()" if activated else "DeactivateRobot()"
+            requirement = "CMD-ActivateRobot" if activated else "CMD-DeactivateRobot"
+            self._setup_failed(goal, requirement, f"as={int(activated)} after {text}", _status_text(values))
         return values
 
     # ------------------------------------------------------------------ settings

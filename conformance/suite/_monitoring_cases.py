@@ -431,7 +431,7 @@ def control_copy_case(specs: SpecSet) -> Case:
         # Off again: after the reply, a full monitoring cycle later, nothing periodic on control.
         mark = control.mark()
         collect_cycles(driver, monitor, 3)
-        window = driver.control.barrier(timeout=driver.wait_s(), since=mark)
+        window = driver.barrier(mark)
         late = [m for m in window if m.code == END_OF_CYCLE]
         if len(late) > 1:
             driver.report(

@@ -113,7 +113,7 @@ def checkpoints_in_order(driver: Driver, planner: MotionPlanner) -> None:
         )
     except DeadlineExceeded:
         pass  # judged below: the checkpoint was never reported
-    window = driver.control.barrier(timeout=driver.wait_s(), since=mark)
+    window = driver.barrier(mark)
     driver.judge(checkpoint_reported, numbers, messages_of(window), False)
     # MC › SetCheckpoint says [3030] goes to both ports; Table 3 does not list it (ERRATA-I-23).
     requirement, section = rule(driver.specs, "MON-CHECKPOINT-3030")
@@ -142,7 +142,7 @@ def cleared_checkpoints(driver: Driver, planner: MotionPlanner) -> None:
         )
     except DeadlineExceeded:
         pass  # judged below
-    window = driver.control.barrier(timeout=driver.wait_s(), since=mark)
+    window = driver.barrier(mark)
     driver.judge(checkpoint_reported, numbers, messages_of(window), True)
     status = driver.status_message()
     command = driver.specs.commands["ClearMotion"]
@@ -162,7 +162,7 @@ def pause_keeps_queue(driver: Driver, planner: MotionPlanner) -> None:
     driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joint_target()) + ")")
     driver.exchange(f"SetCheckpoint({number})")
     planner.moved = True
-    held = driver.control.barrier(timeout=driver.wait_s(), since=mark)
+    held = driver.barrier(mark)
     if any(m.code == 3030 and (m.body or "").strip() == str(number) for m in held):
         driver.report(
             Deviation(
@@ -211,7 +211,7 @@ def eob_eom(driver: Driver, planner: MotionPlanner) -> None:
                     driver.wait_for({3012}, since=mark, timeout=5.0)
                 except DeadlineExceeded:
                     pass  # judged below
-            window = driver.control.barrier(timeout=driver.wait_s(), since=mark)
+            window = driver.barrier(mark)
             driver.judge(eob_eom_conformance, messages_of(window), bool(eob), bool(eom))
     finally:
         driver.exchange("SetEob(1)")  # boot defaults (RC › SetEob p. 205, SetEom p. 206)

@@ -253,7 +253,7 @@ def _barrier(driver: Driver) -> None:
     """Wait until the robot has answered everything sent before (SyncCmdQueue): an optional reply such
     as [2043] to ResumeMotion is then judged present or absent, never by how fast it came."""
     try:
-        driver.control.barrier(timeout=driver.wait_s(), since=driver.control.mark())
+        driver.barrier(driver.control.mark())
     except LinkError:
         return  # no barrier (a connection lost, a robot that does not answer): the window stays as it is
 

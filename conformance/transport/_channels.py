@@ -4,9 +4,12 @@ Each channel has a reader thread that drains the socket into the sans-IO :class:
 bytes arrive, so the arrival time of every message is known and the endpoint never blocks on a full
 socket buffer. Every byte goes to the run's :class:`Recorder` with port, direction and time.
 
-Failures of the link — refused, reset, closed, half-open, deadline passed — raise :class:`LinkError`:
-the engine turns them into ``error`` outcomes, never into deviations blamed on the robot (h11 keeps
-local and remote protocol errors apart for the same reason).
+Failures of the link — refused, reset, closed, half-open — raise :class:`LinkError`: the engine turns
+them into ``error`` outcomes, never into deviations blamed on the robot (h11 keeps local and remote
+protocol errors apart for the same reason). A deadline that passes raises :class:`DeadlineExceeded`
+(a ``LinkError`` to the code that catches link failures): silence is the link's failure only until the
+engine has asked the endpoint whether it is alive — silence from an endpoint that still answers is a
+deviation on the requirement that asked for the message.
 """
 
 from __future__ import annotations
@@ -40,7 +43,20 @@ class LinkError(Exception):
 
 
 class DeadlineExceeded(LinkError):
-    """An awaited message did not arrive before its deadline."""
+    """An awaited message did not arrive before its deadline.
+
+    ``awaited`` says what was expected ("[2000] on the control port"), ``timeout`` how long the wait
+    was; ``requirement`` is the requirement that demanded the message when the waiting code knows it
+    (the engine falls back to the case's own requirement).
+    """
+
+    def __init__(
+        self, message: str, *, awaited: str = "", timeout: float = 0.0, requirement: str | None = None
+    ) -> None:
+        super().__init__(message)
+        self.awaited = awaited or message
+        self.timeout = timeout
+        self.requirement = requirement
 
 
 @dataclass(frozen=True)
@@ -74,7 +90,12 @@ def _matcher(match: MessageMatch) -> Callable[[ReceivedMessage], bool]:
 
 
 def _describe(match: MessageMatch) -> str:
-    return "a matching message" if callable(match) else f"code {sorted(match)}"
+    """What a wait is for, to follow "no ..." in a message: "matching message", "message with code [2000]"."""
+    if callable(match):
+        return "matching message"
+    codes = sorted(match)
+    listed = ", ".join(f"[{code:04d}]" for code in codes)
+    return f"message with code {listed}" if len(codes) == 1 else f"message with a code among {listed}"
 
 
 class _MessageChannel:
@@ -198,11 +219,14 @@ class _MessageChannel:
                         return candidate
                 if self._eof or self._closed_by_us:
                     reason = self._failure or "connection closed by the endpoint"
-                    raise LinkError(f"{reason} while waiting for {_describe(match)} on {self.channel_name}")
+                    raise LinkError(f"{reason} while waiting for a {_describe(match)} on {self.channel_name}")
                 remaining = deadline - time.monotonic()
                 if remaining <= 0:
+                    where = f"{self.channel_name} port {self._port}"
                     raise DeadlineExceeded(
-                        f"no {_describe(match)} on {self.channel_name} port {self._port} within {timeout:g} s"
+                        f"no {_describe(match)} on {where} within {timeout:g} s",
+                        awaited=f"a {_describe(match)} on the {where}",
+                        timeout=timeout,
                     )
                 self._condition.wait(remaining)
 
@@ -225,7 +249,11 @@ class _MessageChannel:
                     )
                 remaining = deadline - time.monotonic()
                 if remaining <= 0:
-                    raise DeadlineExceeded(f"condition not met on {self.channel_name} within {timeout:g} s")
+                    raise DeadlineExceeded(
+                        f"the awaited messages did not come on {self.channel_name} within {timeout:g} s",
+                        awaited=f"the awaited messages on the {self.channel_name} port {self._port}",
+                        timeout=timeout,
+                    )
                 self._condition.wait(remaining)
 
     def closed_by_peer(self, timeout: float = DEFAULT_TIMEOUT) -> bool:
@@ -292,6 +320,7 @@ class ControlChannel(_MessageChannel):
     def __init__(self, sock: socket.socket, port: int, recorder: Recorder) -> None:
         super().__init__(sock, port, recorder)
         self.banner: ReceivedMessage | None = None
+        self.banner_missing = False  # the banner was awaited and did not come
         # Set by the engine: called with each command before it is sent; raises to refuse it (the motion
         # guard for real targets).
         self.send_guard: Callable[[Command], None] | None = None
@@ -305,11 +334,19 @@ class ControlChannel(_MessageChannel):
         timeout: float = DEFAULT_TIMEOUT,
         read_banner: bool = True,
     ) -> ControlChannel:
-        """Connect and, unless ``read_banner`` is False, wait for the first message (the [3000] banner)."""
+        """Connect and, unless ``read_banner`` is False, wait for the first message (the [3000] banner).
+
+        An endpoint that accepts the connection but sends nothing before the deadline still gives a
+        channel, with ``banner`` None and ``banner_missing`` True: whether that is a deviation
+        (PROTO-BANNER) is for the suite to judge, and the run goes on with what the endpoint answers.
+        Only a connection that cannot be made, or is closed before anything came, raises.
+        """
         channel = cls(cls._open(host, port, timeout), port, recorder)
         if read_banner:
             try:
                 channel.banner = channel.wait_for(lambda _message: True, timeout=timeout)
+            except DeadlineExceeded:
+                channel.banner_missing = True
             except LinkError:
                 channel.close()
                 raise
@@ -345,11 +382,20 @@ class ControlChannel(_MessageChannel):
         token = next(self._sync_ids)
         mark = self.send(Command("SyncCmdQueue", (str(token),)))
         start = mark if since is None else since
-        marker = self.wait_for(
-            lambda received: received.code == 2097 and (received.body or "").strip() == str(token),
-            timeout=timeout,
-            since=mark,
-        )
+        try:
+            marker = self.wait_for(
+                lambda received: received.code == 2097 and (received.body or "").strip() == str(token),
+                timeout=timeout,
+                since=mark,
+            )
+        except DeadlineExceeded:
+            raise DeadlineExceeded(
+                f"no [2097][{token}] reply to SyncCmdQueue({token}) on control port {self._port} "
+                f"within {timeout:g} s",
+                awaited=f"[2097][{token}] in reply to the barrier SyncCmdQueue({token})",
+                timeout=timeout,
+                requirement="CMD-SyncCmdQueue",
+            ) from None
         return [received for received in self.since(start) if received.index < marker.index]
 
     def exchange(self, cmd: Command | str, timeout: float = DEFAULT_TIMEOUT) -> list[ReceivedMessage]:
@@ -411,7 +457,11 @@ class StimulusChannel:
                 )
                 self._buffer += chunk
         except TimeoutError:
-            raise DeadlineExceeded(f"no reply to stimulus {text!r} within {timeout:g} s") from None
+            raise DeadlineExceeded(
+                f"no reply to stimulus {text!r} within {timeout:g} s",
+                awaited=f"a reply to the stimulus {text!r}",
+                timeout=timeout,
+            ) from None
         except OSError as error:
             raise LinkError(f"stimulus port {self._port}: {error.strerror or error}") from None
         line, self._buffer = self._buffer.split(b"\n", 1)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import socket
 import struct
 import threading
+import time
 from collections.abc import Callable, Iterator
 
 import pytest
@@ -143,12 +144,39 @@ def test_a_reset_connection_is_a_link_error(endpoint: Callable[[Script], int]) -
     assert not isinstance(raised.value, DeadlineExceeded)
 
 
-def test_a_silent_endpoint_fails_the_banner_within_the_deadline(endpoint: Callable[[Script], int]) -> None:
+def test_a_silent_endpoint_gives_a_channel_without_banner_once_the_banner_deadline_passed(
+    endpoint: Callable[[Script], int],
+) -> None:
     done = threading.Event()
     port = endpoint(lambda conn: done.wait(5))
-    with pytest.raises(DeadlineExceeded):
-        ControlChannel.connect("127.0.0.1", port, Recorder(), timeout=0.3)
-    done.set()
+    started = time.monotonic()
+    channel = ControlChannel.connect("127.0.0.1", port, Recorder(), timeout=0.3)
+    try:
+        assert channel.banner is None and channel.banner_missing
+        assert 0.25 < time.monotonic() - started < 2.0
+        assert not channel.closed
+    finally:
+        channel.close()
+        done.set()
+
+
+def test_a_deadline_says_what_was_awaited_and_how_long(endpoint: Callable[[Script], int]) -> None:
+    done = threading.Event()
+    port = endpoint(lambda conn: done.wait(5))
+    channel = ControlChannel.connect("127.0.0.1", port, Recorder(), timeout=0.2, read_banner=False)
+    try:
+        with pytest.raises(DeadlineExceeded) as raised:
+            channel.wait_for({2000}, timeout=0.2)
+        assert str(raised.value) == f"no message with code [2000] on control port {port} within 0.2 s"
+        assert raised.value.awaited == f"a message with code [2000] on the control port {port}"
+        assert raised.value.timeout == 0.2
+        with pytest.raises(DeadlineExceeded) as barrier:
+            channel.barrier(timeout=0.2)
+        assert barrier.value.requirement == "CMD-SyncCmdQueue"
+        assert "[2097]" in barrier.value.awaited
+    finally:
+        channel.close()
+        done.set()
 
 
 def test_every_byte_is_recorded_with_port_and_direction(endpoint: Callable[[Script], int]) -> None:
