@@ -13,6 +13,7 @@ from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from conformance.protocol import decode_payload
 from conformance.spec._model import (
     ArgSpec,
     CodeSpec,
@@ -484,6 +485,28 @@ def _needs_declared(parts: SpecParts) -> Iterator[Problem]:
                     "needs-declared",
                     f"{where} uses stimulus {word!r}: needs lacks stimulus:{word}",
                 )
+
+
+@_rule("sequence-payload-fits")
+def _sequence_payload_fits(parts: SpecParts) -> Iterator[Problem]:
+    # One reading everywhere (ERRATA-I-24): a sequence that requires a value its code's payload refuses
+    # would blame every endpoint, whichever of the two it follows.
+    codes = {code.code: code for code in parts.codes}
+    for sequence in parts.sequences:
+        for where, step in _steps(sequence):
+            for message in step.expect.messages if step.expect is not None else ():
+                code = codes.get(message.code)
+                if code is None or message.payload is None or code.payload.text is not None:
+                    continue
+                issues = decode_payload(",".join(message.payload), code.payload_spec()).issues
+                if issues:
+                    yield Problem(
+                        SAFETY,
+                        sequence.id,
+                        "sequence-payload-fits",
+                        f"{where} expect: [{message.code}][{','.join(message.payload)}] does not fit "
+                        f"{code.id}'s payload: " + "; ".join(str(issue) for issue in issues),
+                    )
 
 
 def _steps(sequence: SequenceSpec) -> Iterator[tuple[str, Any]]:

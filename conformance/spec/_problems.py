@@ -33,6 +33,7 @@ RULES: Mapping[str, str] = MappingProxyType(
         "payload-shape": "payload types match fields one for one; values name fields; repeat rules hold",
         "stimulus-known": "every stimulus is a command of the stimulus port (docs/contracts.md)",
         "needs-declared": "a sequence that uses a stimulus lists it in needs",
+        "sequence-payload-fits": "a payload a safety step expects fits its code's payload in codes.yaml",
     }
 )
 

@@ -205,6 +205,27 @@ def test_lint_rejects_a_safety_step_expecting_a_code_missing_from_codes_yaml(spe
     specs.assert_rejected("safety.yaml", sequence["id"], "code-exists")
 
 
+@breaks("sequence-payload-fits")
+def test_lint_rejects_a_safety_step_expecting_a_value_its_code_refuses(specs: SpecTree) -> None:
+    # ERRATA-I-24: the tables' [3085][0/2] against SEQ-STANDSTILL-FAULT's [3085][1] was such a case.
+    codes = {c["code"]: c for c in specs.entries("codes.yaml", "codes")}
+
+    def single_int_payload(message: dict[str, Any]) -> bool:
+        code = codes.get(message["code"], {})
+        return bool(message.get("payload")) and code.get("payload", {}).get("types") == ["int"]
+
+    sequence = specs.first(
+        "safety.yaml",
+        "sequences",
+        lambda s: any(single_int_payload(m) for t in s["steps"] for m in _expected_messages(t)),
+    )
+    message = next(m for t in sequence["steps"] for m in _expected_messages(t) if single_int_payload(m))
+    payload = codes[message["code"]]["payload"]
+    payload["values"] = {payload["fields"][0]: [int(message["payload"][0]) + 100]}
+    problem = specs.assert_rejected("safety.yaml", sequence["id"], "sequence-payload-fits")
+    assert f"[{message['code']}][{message['payload'][0]}]" in problem.message
+
+
 @breaks("producers-agree")
 def test_lint_rejects_a_reply_whose_code_does_not_name_the_command(specs: SpecTree) -> None:
     command = specs.first("commands.yaml", "commands", lambda entry: entry.get("replies"))
