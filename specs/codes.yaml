@@ -504,7 +504,8 @@ codes:
     title: Previous text API command was incorrect (EtherNet/IP only)
     payload: {text: "A previously received text API command was incorrect."}
     commands: []
-    ports: [control]
+    # Table 1: "received in the EtherNet/IP input tag assembly only": never a TCP message (ERRATA-R-3).
+    ports: []
     error_mode: none
     robots: [mcs500]
   - code: 3037
@@ -896,7 +897,8 @@ codes:
     tables: [response, monitoring]
     title: Velocity or acceleration limited by recovery mode
     payload: {text: "Joint velocity/acceleration … will be limited to … due to recovery mode"}
-    commands: [MoveJointsVel, MoveLinVelTrf, MoveLinVelWrf, SetCartAcc, SetCartAngVel, SetJointAcc, SetJointVel]
+    # Table 2 prints SetCartAcc twice and omits SetCartLinVel, a velocity setter like the others (ERRATA-I-31).
+    commands: [MoveJointsVel, MoveLinVelTrf, MoveLinVelWrf, SetCartAcc, SetCartAngVel, SetCartLinVel, SetJointAcc, SetJointVel]
     ports: [control, monitoring]
     chg: false
     opt: false
@@ -904,7 +906,7 @@ codes:
     error_mode: none
     robots: [mcs500]
     readings:
-      - {source: "MC pages (every velocity/acceleration setter, incl. SetCartLinVel)", commands: [MoveJointsVel, MoveLinVelTrf, MoveLinVelWrf, SetCartAcc, SetCartAngVel, SetCartLinVel, SetJointAcc, SetJointVel], accepted: true, errata: ERRATA-I-31}
+      - {source: "Table 2 (SetCartAcc twice, SetCartLinVel missing)", commands: [MoveJointsVel, MoveLinVelTrf, MoveLinVelWrf, SetCartAcc, SetCartAngVel, SetJointAcc, SetJointVel], accepted: true, errata: ERRATA-I-31}
   - code: 2052
     id: CODE-2052
     section: "3.2.2"
@@ -2134,6 +2136,9 @@ codes:
     prd: false
     error_mode: none
     robots: [mcs500]
+    readings:
+      # OA › GetRtOutputState (p. 315): "without an MVK01 … no pin values and no error" (ERRATA-R-2).
+      - {source: "OA › GetRtOutputState (p. 315), no MVK01 present or simulated: [2340][t, bid] without pin values", payload: {fields: [t, bid], types: [timestamp, int], values: {bid: [1]}}, accepted: true, errata: ERRATA-R-2}
   - code: 2341
     id: CODE-2341
     section: "3.2.2"
@@ -2147,6 +2152,9 @@ codes:
     prd: false
     error_mode: none
     robots: [mcs500]
+    readings:
+      # OA › GetRtInputState (p. 313): "without an MVK01 … no pin values and no error" (ERRATA-R-2).
+      - {source: "OA › GetRtInputState (p. 313), no MVK01 present or simulated: [2341][t, bid] without pin values", payload: {fields: [t, bid], types: [timestamp, int], values: {bid: [1]}}, accepted: true, errata: ERRATA-R-2}
   - code: 2342
     id: CODE-2342
     section: "3.2.2"
@@ -2476,7 +2484,9 @@ codes:
     section: "3.2.2"
     tables: [response, monitoring]
     title: Standstill fault state
-    payload: {fields: [state], types: [int], values: {state: [0, 2]}}
+    # §3.3.10: "[3085][1] is sent …, [3085][2] … once the robot comes to a complete stop …, [3085][0]"
+    # after the Reset button; the tables print only 0/2 (ERRATA-I-24). One reading: {0, 1, 2}.
+    payload: {fields: [state], types: [int], values: {state: [0, 1, 2]}}
     commands: [GetSafetyStopStatus]
     ports: [control, monitoring]
     chg: true
@@ -2485,7 +2495,7 @@ codes:
     error_mode: none
     robots: [mcs500]
     readings:
-      - {source: "3.3.10 Standstill fault sends [3085][1], then [3085][2], then [3085][0]", payload: {fields: [state], types: [int], values: {state: [0, 1, 2]}}, accepted: true, errata: ERRATA-I-24}
+      - {source: "Tables 2 and 3 print [3085][0/2] (no value 1)", payload: {fields: [state], types: [int], values: {state: [0, 2]}}, accepted: true, errata: ERRATA-I-24}
   - code: 3086
     id: CODE-3086
     section: "3.2.2"

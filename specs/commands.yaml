@@ -380,10 +380,11 @@ commands:
     errors: [1003, 1005, 1011]
     requires: [activated, not-in-error]
     readback: GetCartLinVel
+    emits: [2051]
     robots: [mcs500]
     errata: [ERRATA-I-45, ERRATA-I-31]
     example: "SetCartLinVel(150)"
-    notes: "Same scope as SetCartAngVel. Table 2 does not list it among the producers of [2051] (ERRATA-I-31)."
+    notes: "Same scope as SetCartAngVel. [2051] possible in recovery mode, like every velocity setter (ERRATA-I-31: Table 2 omits it from the producers of [2051])."
 
   - name: SetCheckpoint
     id: CMD-SetCheckpoint
@@ -748,11 +749,12 @@ commands:
     default: 0
     persistence: persistent
     replies: [2085]
+    open_keys: [replies]
     errors: [1003]
     requires: [any]
     readback: GetEthernetIpEnabled
     robots: [mcs500]
-    errata: [ERRATA-I-18, ERRATA-I-34]
+    errata: [ERRATA-I-18, ERRATA-I-34, ERRATA-R-1]
     example: "EnableEtherNetIp(0)"
     notes: "0 disabled, 1 enabled, 2 enabled in monitoring-only mode. No unique reply printed: the generic [2085]. Control is exclusive among TCP/IP, EtherNet/IP and PROFINET."
 
@@ -767,11 +769,12 @@ commands:
     default: 0
     persistence: persistent
     replies: [2085]
+    open_keys: [replies]
     errors: [1003]
     requires: [any]
     readback: GetProfinetEnabled
     robots: [mcs500]
-    errata: [ERRATA-I-18, ERRATA-I-34]
+    errata: [ERRATA-I-18, ERRATA-I-34, ERRATA-R-1]
     example: "EnableProfinet(0)"
     notes: "0 disabled, 1 enabled, 2 monitoring only; when enabled also forwards LLDP between the two Ethernet ports. No unique reply printed: the generic [2085]."
 
@@ -849,6 +852,7 @@ commands:
     id: CMD-SetNetworkOptions
     section: "CC › SetNetworkOptions (p. 184)"
     chapter_section: "3.1.4"
+    # 3.1.4 names it among the robot control commands; its page is in the CC chapter (ERRATA-R-4).
     category: configuration
     execution: instantaneous
     args:
@@ -857,10 +861,12 @@ commands:
     default: 3
     persistence: persistent
     replies: [2085]
+    open_keys: [replies]
     errors: [1003, 1026]
     requires: [deactivated]
     readback: GetNetworkOptions
     robots: [mcs500]
+    errata: [ERRATA-R-1, ERRATA-R-4]
     example: "SetNetworkOptions(3)"
     notes: "TCP keep-alive timeout in s; 0 disables keep-alive. The new value is used after a reboot. No unique reply printed: the generic [2085]."
 
@@ -895,11 +901,13 @@ commands:
     default: mcs500
     persistence: persistent
     replies: [2085]
+    open_keys: [replies]
     errors: [1003, 1026]
     requires: [deactivated]
     readback: GetRobotName
     emits: [2095]
     robots: [mcs500]
+    errata: [ERRATA-R-1]
     example: "SetRobotName(mcs500)"
     notes: "Letters, digits and hyphens, not starting with a hyphen; also the DHCP host name. Shown unquoted; quoting rules not stated. No unique reply printed: the generic [2085]."
 
@@ -936,7 +944,7 @@ commands:
     robots: [mcs500]
     open_keys: [replies]
     disruptive: true
-    errata: [ERRATA-I-48]
+    errata: [ERRATA-I-48, ERRATA-R-1]
     example: "SwitchToEtherCat()"
     notes: "Disables TCP/IP, EtherNet/IP and PROFINET; EtherCAT mode survives reboot (leave it with the DisableEtherCAT cyclic bit or a network configuration reset). The suite never sends it. Other chapters spell it SwitchToEtherCAT (ERRATA-I-48)."
 
@@ -1085,9 +1093,11 @@ commands:
     variadic: false
     persistence: none
     replies: [2085]
+    open_keys: [replies]
     errors: []
     requires: [any]
     robots: [mcs500]
+    errata: [ERRATA-R-1]
     example: "LogTrace(conformance-suite)"
     notes: "Writes s in the user and robot logs. No unique reply printed: the generic [2085]. Quoting rules for s not stated."
 
@@ -1106,7 +1116,8 @@ commands:
     errors: [1003]
     requires: [any]
     robots: [mcs500]
-    open_keys: [persistence]
+    errata: [ERRATA-R-1]
+    open_keys: [replies, persistence]
     example: "LogUserCommands(0,0)"
     notes: "e1: log received commands and sent responses; e2: log the start of motion-command execution. No unique reply printed: the generic [2085]. Persistence not stated (boot default per §3.1.5)."
 
@@ -1139,6 +1150,7 @@ commands:
     errors: [1026]
     requires: [deactivated]
     robots: [mcs500]
+    errata: [ERRATA-R-1]
     open_keys: [replies, errors]
     disruptive: true
     example: "RebootRobot()"
@@ -1255,10 +1267,12 @@ commands:
     default: 0.015
     persistence: boot
     replies: [2085]
+    open_keys: [replies]
     errors: [1003]
     requires: [any]
     readback: GetMonitoringInterval
     robots: [mcs500]
+    errata: [ERRATA-R-1]
     example: "SetMonitoringInterval(0.015)"
     notes: "Period of the periodic monitoring messages. No unique reply printed: the generic [2085]. Not settable by cyclic protocols."
 
@@ -1335,7 +1349,7 @@ commands:
     readback: GetRtc
     robots: [mcs500]
     open_keys: [replies, args]
-    errata: [ERRATA-I-14]
+    errata: [ERRATA-I-14, ERRATA-R-1]
     example: "SetRtc(1700000000)"
     notes: "Unix epoch time in s (the vendor client sends an integer and awaits no reply). The page repeats SetRecoveryMode's replies [2049]/[2050] (ERRATA-I-14): the true reply is not stated. Does not affect the microsecond timestamps of port data."
 

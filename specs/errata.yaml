@@ -1,7 +1,8 @@
 # Every inconsistency and gap in the sources, with the reading meca-conformance adopts.
 # IDs: ERRATA-I-n (inside the manual), ERRATA-S-n (manual vs online chapter), ERRATA-P-n (manual vs
 # mecademicpy 3.0.3) are those of §8 of /work/shared/reference/mcs500-api-facts.md; ERRATA-X-n are gaps
-# that needed a choice.
+# that needed a choice; ERRATA-R-n are contradictions and inferences found when the spec was reviewed
+# against its sources (issue 9, "Spec fidelity"), which §8 does not list.
 # Policy applied throughout: the reading chosen is what the reference emulator does and what the suite
 # expects. An endpoint that follows another *documented* reading (codes.yaml readings with
 # accepted: true) is reported as informational, never as a deviation; a misprint (accepted: false)
@@ -17,7 +18,7 @@ errata:
       - {where: "Table 3 (3.2.3)", says: "3081 = Enabling Device Released safety signal; 3086 = connection drop safety signal"}
       - {where: "RT › GetSafetyStopStatus (p. 287)", says: "3086 = connection drop"}
     reading: The connection-drop safety stop is [3086] (1 on the drop, 2 once a new connection is established, 0 after ResumeMotion). [3081] is only the enabling device. An endpoint that reports a connection drop with [3081] as in 3.3.6 is informational.
-    reason: Three sources (Table 3, the ConnectionWatchdog page, GetSafetyStopStatus) and the vendor client (P-9) agree on 3086; 3.3.6 reuses the code of the preceding section, a copy error.
+    reason: Three sources (Table 3, the ConnectionWatchdog page, GetSafetyStopStatus) and the vendor client (P-9) agree on 3086; 3.3.6 reuses 3081, the enabling-device code of 3.3.4 (3.3.5, the operation mode switch, comes in between and uses 3080), a copy error.
     affects: [CODE-3081, CODE-3086, CMD-ConnectionWatchdog, CMD-GetSafetyStopStatus]
   - id: ERRATA-I-2
     topic: Reply code of GetWrf
@@ -209,9 +210,9 @@ errata:
     sources:
       - {where: "3.3.10 Standstill fault", says: "[3085][1] is sent, power is removed, [3085][2] once stopped, [3085][0] after the Reset button"}
       - {where: "Tables 2 and 3", says: "[3085][0/2]"}
-    reading: codes.yaml keeps the tables' values {0, 2}; the value 1 of 3.3.10 is an accepted reading. The emulator follows the 3.3.10 sequence 1 → 2 → 0; the suite accepts 0, 1 and 2.
+    reading: "One reading everywhere: 3085 takes the values {0, 1, 2} (codes.yaml payload), as 3.3.10 sends them (1 fault present, 2 stopped and resettable, 0 reset); SEQ-STANDSTILL-FAULT requires [3085][1], [3085][2], [3085][0] in that order. The tables' {0, 2} is kept as a narrower reading (it never blames a value that the chosen one allows). The emulator follows the 3.3.10 sequence 1 → 2 → 0."
     reason: 3.3.10 describes the sequence explicitly and the shared safety-stop meaning (1 present, 2 gone but not reset, 0 reset) fits it; the tables may list only the values a later status request can return.
-    affects: [CODE-3085]
+    affects: [CODE-3085, SEQ-STANDSTILL-FAULT]
   - id: ERRATA-I-25
     topic: Trigger of 3045
     sources:
@@ -268,7 +269,7 @@ errata:
     sources:
       - {where: "Table 2 (3.2.2)", says: "MoveJointsVel, MoveLinVelTrf, MoveLinVelWrf, SetCartAcc (twice), SetCartAngVel, SetJointAcc, SetJointVel"}
       - {where: "MC › SetCartLinVel (p. 150)", says: "a velocity setter like the others, not listed"}
-    reading: In recovery mode any velocity or acceleration setter and any velocity-mode move, SetCartLinVel included, may produce [2051].
+    reading: In recovery mode any velocity or acceleration setter and any velocity-mode move, SetCartLinVel included, may produce [2051]. Applied in the data - codes.yaml names SetCartLinVel among the producers of 2051 and commands.yaml gives it emits [2051], like the other velocity setters; Table 2's list is kept as a reading.
     reason: The duplicate SetCartAcc most likely replaced SetCartLinVel.
     affects: [CODE-2051, CMD-SetCartLinVel]
   - id: ERRATA-I-32
@@ -468,9 +469,9 @@ errata:
       - {where: "online chapter Tables 2 and 3", says: "[2250][t, τbaseboard, τpsu, τsafe-mcu, τ1, τ2, τ3, τ4], [2251][t, I2t1, I2t2, I2t3, I2t4]; 'Same as response of …' with the command lost; two ticks each, columns not recoverable"}
       - {where: "printed manual (firmware 11.3)", says: "absent everywhere"}
       - {where: "mecademicpy 3.0.3", says: "GetRtTemperature (2250), GetRtI2t (2251)"}
-    reading: Both codes are in codes.yaml with tables [response, monitoring] and flags opt + prd (like every other two-tick 'Same as response of GetRt…' row of measured data), producers [] (no command page). The suite never requires them; the emulator need not send them; if observed their payload is checked against the templates.
-    reason: The online chapter documents them but not their command; temperatures and I2t are measured data streamed like 2210-2214, the pattern of the other two-tick GetRt* rows.
-    affects: [CODE-2250, CODE-2251]
+    reading: Both codes are in codes.yaml with tables [response, monitoring] and flags opt + prd (like every other two-tick 'Same as response of GetRt…' row of measured data). Their producers are the vendor client's names GetRtTemperature (2250) and GetRtI2t (2251), which commands.yaml defines as source mecademicpy, open (ERRATA-P-6), since no manual page names a command. The suite never requires them (every check of those two entries is informational); if observed their payload is checked against the templates.
+    reason: The online chapter documents them but lost their command; the vendor client supplies the names; temperatures and I2t are measured data streamed like 2210-2214, the pattern of the other two-tick GetRt* rows.
+    affects: [CODE-2250, CODE-2251, CMD-GetRtTemperature, CMD-GetRtI2t]
   - id: ERRATA-S-3
     topic: Content missing from the online chapter
     sources:
@@ -540,9 +541,10 @@ errata:
     topic: Command names absent from the manual
     sources:
       - {where: "mecademicpy 3.0.3", says: "ResetPStop2, BrakesOn/BrakesOff (2010/2008), GetFwVersionFull (2082), GetRtTemperature (2250), GetRtI2t (2251), GetBrakesState (2184), EnableJsonMode, SetVariablesMonitoring, ForceRealTimeMonitoring, SetMecaScriptCfg, GetNetworkConfig (2089)"}
-    reading: These names are not in the spec's command set; an endpoint that answers them is not a deviation, and the suite's unknown-command probes never use them. The emulator answers GetFwVersionFull with [2082] (needed by the vendor client's handshake).
-    reason: They are real firmware commands of other versions; treating them as unknown would blame an endpoint for being newer than the manual.
-    affects: [PROTO-UNKNOWN-COMMAND, CODE-2082, CODE-2250, CODE-2251]
+    reading: >-
+      GetFwVersionFull, GetRtTemperature, GetRtI2t and ResetPStop2 are in commands.yaml with source mecademicpy and open true (every check of them informational), because the vendor client needs them against the emulator; CODE-2082, CODE-2250, CODE-2251 and CODE-2043 name them as producers. The other names are not in the command set. An endpoint that answers any of them, or refuses it as unknown, is not a deviation, and the suite's unknown-command probes never use them. The emulator answers GetFwVersionFull with [2082] (the vendor client's handshake), GetRtTemperature/GetRtI2t with [2250]/[2251] and ResetPStop2 like ResumeMotion.
+    reason: They are real firmware commands of other versions; treating them as unknown would blame an endpoint for being newer than the manual, and demanding them would blame one that follows the manual.
+    affects: [PROTO-UNKNOWN-COMMAND, CODE-2082, CODE-2250, CODE-2251, CODE-2043, CMD-GetFwVersionFull, CMD-GetRtTemperature, CMD-GetRtI2t, CMD-ResetPStop2]
   - id: ERRATA-P-7
     topic: Checkpoint ID range
     sources:
@@ -687,3 +689,101 @@ errata:
       [2117] and [2550] may be empty ([2117][] when nothing is enabled); [3048] has at least one value (the emulator sends four, one per MCS500 drive).
     reason: An empty enabled set is the power-up state; the number of drives is not stated.
     affects: [CODE-2117, CODE-2550, CODE-3048]
+
+  # ====================================================================== R: found in the spec-fidelity review
+  - id: ERRATA-R-1
+    topic: Success reply of commands whose page prints none
+    sources:
+      - {where: "CC and RC chapter introductions", says: "each command returns its own reply, the generic [2085][Command successful: '…'.], or an error"}
+      - {where: "CC › EnableEtherNetIp, EnableProfinet, SetNetworkOptions, SetRobotName; RC › SetMonitoringInterval, LogTrace, LogUserCommands, SetRtc, RebootRobot; CC › SwitchToEtherCat", says: "no success reply printed (facts: not stated)"}
+    reading: These ten commands are treated alike, replies [2085] (the emulator answers it) with open_keys [replies], so a missing or other success reply is informational, never a deviation; a refusal code that does not fit is still judged.
+    reason: The generic reply comes from a chapter introduction, not from the command pages; SetRtc, RebootRobot and SwitchToEtherCat were already open on it, and nothing sets the other seven apart.
+    affects: [CODE-2085, CMD-EnableEtherNetIp, CMD-EnableProfinet, CMD-SetNetworkOptions, CMD-SetRobotName, CMD-SetMonitoringInterval, CMD-LogTrace, CMD-LogUserCommands, CMD-SetRtc, CMD-RebootRobot, CMD-SwitchToEtherCat]
+  - id: ERRATA-R-2
+    topic: State replies of the MVK01 without the module
+    sources:
+      - {where: "Tables 2 and 3", says: "[2340][t, bid, p1, …, p8] and [2341][t, bid, p1, …, p8]"}
+      - {where: "OA › GetRtOutputState (p. 315); OA › GetRtInputState (p. 313)", says: "without an MVK01: no pin values and no error"}
+    reading: The ten-field payload is the chosen reading; a reply without pin values ([2340][t, bid], [2341][t, bid]) is an accepted reading (informational), as a module-less MCS500 sends it. The emulator simulates an MVK01 and always sends the pins.
+    reason: The pages state the module-less case explicitly; the tables show only the case with a module.
+    affects: [CODE-2340, CODE-2341, CMD-GetRtOutputState, CMD-GetRtInputState]
+  - id: ERRATA-R-3
+    topic: Port of 3031
+    sources:
+      - {where: "Table 1 (3.2.1)", says: "[3031]: when using EtherNet/IP, this code (received in the input tag assembly only) indicates that the last command sent by TCP/IP was invalid"}
+      - {where: "3.2.1", says: "Table 1 errors are sent on the control port"}
+    reading: 3031 has no TCP port (codes.yaml ports []); a [3031] on the control or monitoring port is a deviation. The suite cannot stimulate it over TCP (unreachable).
+    reason: The row itself restricts the code to the EtherNet/IP input assembly; the general statement of 3.2.1 is about the table as a whole.
+    affects: [CODE-3031]
+  - id: ERRATA-R-4
+    topic: Category of SetNetworkOptions
+    sources:
+      - {where: "3.1.4", says: "robot control commands (e.g., ActivateRobot, PauseMotion, SetNetworkOptions)"}
+      - {where: "CC › SetNetworkOptions (p. 184)", says: "a page of the configuration-commands chapter; persistent; needs a deactivated robot"}
+    reading: SetNetworkOptions is category configuration (its page, persistence and [1026] precondition are those of the CC chapter); protocol.yaml keeps the chapter's example list as printed. Both categories are instantaneous, so no verdict depends on the choice.
+    reason: The page is the more specific source; 3.1.4 predates the split of the CC chapter from the RC chapter (ERRATA-X-12).
+    affects: [CMD-SetNetworkOptions, PROTO-INSTANTANEOUS]
+  - id: ERRATA-R-5
+    topic: pm after ResetError
+    sources:
+      - {where: "3.3.1", says: "after the error is reset, the robot … begins accumulating motion commands … executed only once ResumeMotion is received"}
+      - {where: "RT › GetStatusRobot (p. 288)", says: "pm: 1 robot paused; also 1 while in error mode"}
+      - {where: "RC › ResetError (p. 202)", says: "after a reset, ResumeMotion is required"}
+    reading: pm stays 1 after ResetError until ResumeMotion (must, PROTO-ERROR-MODE-RESUME-NEEDED); the error cases and the safety sequences SEQ-ERROR-MODE and SEQ-TORQUE-LIMIT-ERROR both require {es 0, pm 1} after the reset and pm 0 after ResumeMotion.
+    reason: Not printed in words, but it follows from the field's definition - pm is 1 in error mode, a reset does not resume motion (queued motion waits for ResumeMotion, which sets pm to 0), so the robot is still paused.
+    affects: [PROTO-ERROR-MODE-RESUME-NEEDED, SEQ-ERROR-MODE, SEQ-TORQUE-LIMIT-ERROR, CODE-2007]
+  - id: ERRATA-R-6
+    topic: Motion commands that produce [2051]
+    sources:
+      - {where: "3.2.2 note", says: "motion commands do not generate any non-error responses, except for the optional EOB and EOM messages and any messages generated by the SetCheckpoint command"}
+      - {where: "Table 2 (3.2.2)", says: "[2051] for MoveJointsVel, MoveLinVelTrf, MoveLinVelWrf and the velocity/acceleration setters (all motion commands)"}
+    reading: PROTO-MOTION-NO-SUCCESS-REPLY forbids a success reply to a motion command; [2051] is not a success reply but a limitation notice of recovery mode (a message the command causes, commands.yaml emits), allowed after those commands while recovery mode is on.
+    reason: Table 2 is explicit and specific; the note is about replies that confirm a command, and [2051] is only sent in recovery mode.
+    affects: [PROTO-MOTION-NO-SUCCESS-REPLY, CODE-2051, CMD-MoveJointsVel, CMD-MoveLinVelTrf, CMD-MoveLinVelWrf, CMD-SetCartAcc, CMD-SetCartAngVel, CMD-SetCartLinVel, CMD-SetJointAcc, CMD-SetJointVel]
+  - id: ERRATA-R-7
+    topic: Values of 3080
+    sources:
+      - {where: "3.3.5 Operation mode switch", says: "[3080][1] when the switch is set to Locked; [3080][2] when set to Automatic or Manual; [3080][0] after the Reset button"}
+      - {where: "3.3.2-3.3.10; safety.yaml header", says: "stop-state values: 0 reset, 1 active, 2 resettable (signal gone)"}
+    reading: SEQ-OPERATION-MODE follows 3.3.5 literally - Locked gives [3080][1], Automatic or Manual [3080][2], the Reset button [3080][0]. The generic meaning does not apply to 3080 (Locked keeps the stop active, with no "signal gone" state until the key leaves Locked).
+    reason: 3.3.5 gives the values per position explicitly; the generic meaning is an inference from the other sections.
+    affects: [CODE-3080, SEQ-OPERATION-MODE]
+  - id: ERRATA-R-8
+    topic: SwStop
+    sources:
+      - {where: "3.3.2 title", says: "P-Stop 2 and SWStop"}
+      - {where: "Table 1 [1013]", says: "activation failed (e.g. SWStop active)"}
+      - {where: "3.3.2 body; command pages", says: "nothing: SWStop is not described, no command or code sets or reports it"}
+    reading: SWStop is not tested; no stimulus exists for it and no sequence expects it. [1013] stays a documented error of ActivateRobot, observed only if an endpoint sends it.
+    reason: A behaviour that is only named cannot be demanded; what raises or clears a SWStop is not stated.
+    affects: [CODE-1013, SEQ-PSTOP2-CLEAR, CMD-ActivateRobot]
+  - id: ERRATA-R-9
+    topic: Deactivation after power-removing stops; recovery after a redundancy fault
+    sources:
+      - {where: "3.3.5, 3.3.7, 3.3.9, 3.3.10", says: "the robot decelerates to a full stop and removes power from its motors (deactivated is not said)"}
+      - {where: "3.3.11", says: "minor errors result in the removal of power from the motors"}
+      - {where: "3.3.3", says: "E-Stop / P-Stop 1: … the robot is deactivated … [2004]"}
+      - {where: "3.3.9", says: "no recovery is described; the cyclic RedundancyFaultResettable bit is always 0"}
+    reading: Motors without power are not activated (as = 0, from the field's definition), so the operation-mode, voltage, redundancy, standstill and minor-error sequences require as = 0 but never [2004] or [2044] (optional). A redundancy fault is cleared only by a reboot (the emulator's `reboot` stimulus); SEQ-REDUNDANCY-FAULT recovers that way and demands nothing of the recovery.
+    reason: as is defined as the activation state; a robot whose motors have no power cannot be activated. The redundancy fault has no reset in the chapter, and the cyclic bit says it is never resettable.
+    affects: [SEQ-OPERATION-MODE, SEQ-VOLTAGE-FLUCTUATION, SEQ-REDUNDANCY-FAULT, SEQ-STANDSTILL-FAULT, SEQ-MINOR-ERROR]
+  - id: ERRATA-R-10
+    topic: Readings of the syntax and status rules that no source states
+    sources:
+      - {where: "3 (chapter introduction)", says: "an end-line character may replace the null terminator"}
+      - {where: "3.1.3", says: "each command has a defined name and may include arguments inside parentheses"}
+      - {where: "3.1.3 note", says: "a dash … to handle the command silently (i.e., without logging it …)"}
+      - {where: "mecademicpy 3.0.3", says: "sends argument-less commands as a bare name; on an MCS500 it waits for hs = 1 after activation"}
+    reading: >-
+      Kept as must where a source says so: LF terminates like NUL (LF is the end-line character; PROTO-TERMINATOR-EOL); a bare name is handled like Name() (the vendor client relies on it with real robots, ERRATA-P-3); the silent prefix does not stop the command being handled (PROTO-SILENT-PREFIX); hs = 1 once activated (the vendor client waits for it, ERRATA-I-52). Informational (kind open) where none does: CR LF as one terminator (PROTO-TERMINATOR-CRLF) and the silent command getting exactly the same replies (PROTO-SILENT-PREFIX-REPLIES: "silently" could also mean without replies).
+    reason: The suite demands only what a source states or what the vendor's own client depends on.
+    affects: [PROTO-TERMINATOR-EOL, PROTO-TERMINATOR-CRLF, PROTO-COMMAND-NO-PARENS, PROTO-SILENT-PREFIX, PROTO-SILENT-PREFIX-REPLIES, ERRATA-I-52, ERRATA-P-3, ERRATA-X-4]
+  - id: ERRATA-R-11
+    topic: Checkpoints the robot will never reach after an error
+    sources:
+      - {where: "MC › SetCheckpoint (p. 151); DR › GetCheckpointDiscarded", says: "pending checkpoints are discarded with [3040][n] on errors, safety stops, deactivation and ClearMotion"}
+      - {where: "3.3.1", says: "in error mode the robot ignores subsequent commands and answers [1011]"}
+      - {where: "mecademicpy 3.0.3 (interop notes)", says: "on [1011] the client does not drop its own pending checkpoints; WaitIdle waits for a [3040][n] of the SetCheckpoint it sent with the move, and times out otherwise"}
+    reading: A SetCheckpoint refused with [1011] in error mode is a checkpoint that will never be reached, and is discarded with [3040][n] right after the [1011] (the emulator does this; the suite requires a [3040][n] for every checkpoint sent in error mode, CODE-3040).
+    reason: GetCheckpointDiscarded defines [3040] for every checkpoint that will not be reached, and the vendor client, written against real robots, depends on it to fail WaitIdle at once instead of after its timeout.
+    affects: [CODE-3040, CMD-SetCheckpoint, PROTO-ERROR-MODE-CLEARS-QUEUE]

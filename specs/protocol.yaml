@@ -144,9 +144,15 @@ rules:
   - id: PROTO-TERMINATOR-EOL
     section: "3"
     title: End-of-line may replace NUL
-    text: An end-of-line may replace the NUL terminator in the TCP stream; both LF (0x0A) and CR LF (0x0D 0x0A) terminate a command exactly like NUL (the CR is not part of the command).
+    text: "An end-of-line may replace the NUL terminator in the TCP stream ('an end-line character may replace the null terminator'): LF (0x0A), the end-line character, terminates a command exactly like NUL."
     kind: must
-    errata: [ERRATA-X-4]
+    errata: [ERRATA-X-4, ERRATA-R-10]
+  - id: PROTO-TERMINATOR-CRLF
+    section: "3"
+    title: CR LF as a terminator
+    text: Whether the two-character end-of-line CR LF (0x0D 0x0A) terminates a command like NUL, with the CR not part of the command, is not stated (the chapter speaks of one end-line character); the reply is recorded only.
+    kind: open
+    errata: [ERRATA-X-4, ERRATA-R-10]
   - id: PROTO-EMPTY-FRAME
     section: "3"
     title: Empty frame from the client
@@ -205,7 +211,7 @@ rules:
     title: Command without parentheses
     text: A command without arguments may be sent without parentheses (Name); it is handled exactly like Name().
     kind: must
-    errata: [ERRATA-P-3]
+    errata: [ERRATA-P-3, ERRATA-R-10]
   - id: PROTO-COMMAND-CASE
     section: "3.1.3"
     title: Case of command names
@@ -221,8 +227,15 @@ rules:
   - id: PROTO-SILENT-PREFIX
     section: "3.1.3"
     title: Silent prefix '-'
-    text: A dash before the command name only suppresses event logging; the robot gives the same replies and performs the same action as for the command without the dash.
+    text: "A dash before the command name asks the robot to handle the command silently, 'i.e., without logging it': the command is handled, not refused as unknown ([1001]) or malformed ([1002])."
     kind: must
+    errata: [ERRATA-R-10]
+  - id: PROTO-SILENT-PREFIX-REPLIES
+    section: "3.1.3"
+    title: Replies to a silent command
+    text: Whether a command with the silent prefix gets exactly the replies of the command without it is not stated ('silently' is defined as without logging, but replies are not mentioned); the replies are compared and recorded only.
+    kind: open
+    errata: [ERRATA-R-10]
   - id: PROTO-MAX-LENGTH
     section: "3.2.1"
     title: Over-long command gives 3003

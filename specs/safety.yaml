@@ -35,7 +35,7 @@ sequences:
     section: "3.3.1"
     title: Error mode after a motion error, then ResetError and ResumeMotion
     needs: [stimulus:fault]
-    errata: [ERRATA-I-16, ERRATA-I-17]
+    errata: [ERRATA-I-16, ERRATA-I-17, ERRATA-R-5]
     setup:
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
@@ -49,8 +49,8 @@ sequences:
         notes: "§3.3.1: the robot enters error mode (es = 1; RT › GetStatusRobot: pm is also 1 in error mode), the motion queue is cleared, and other commands are answered [1011] until ResetError (queued commands must be refused; whether data requests are, is ERRATA-I-16). Pending checkpoints are discarded with [3040] (position not stated)."
       - send: ResetError
         expect: {messages: [{code: 2005}]}
-        status: {es: 0}
-        notes: "After the reset the robot executes request commands and accumulates motion commands, which run only after ResumeMotion (pm presumably stays 1: not demanded)."
+        status: {es: 0, pm: 1}
+        notes: "After the reset the robot executes request commands and accumulates motion commands, which run only after ResumeMotion: it is still paused, so pm stays 1 (ERRATA-R-5, as PROTO-ERROR-MODE-RESUME-NEEDED)."
       - send: ResumeMotion
         expect: {messages: [{code: 2043}]}
         status: {es: 0, pm: 0}
@@ -62,7 +62,7 @@ sequences:
     section: "3.3.1"
     title: Error mode after an exceeded torque limit with severity 4
     needs: [stimulus:torque-limit]
-    errata: [ERRATA-I-43]
+    errata: [ERRATA-I-43, ERRATA-R-5]
     setup:
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
@@ -84,7 +84,8 @@ sequences:
         notes: "[3028] is sent on each change while the severity is above 0."
       - send: ResetError
         expect: {messages: [{code: 2005}]}
-        status: {es: 0}
+        status: {es: 0, pm: 1}
+        notes: "§3.3.1: motion waits for ResumeMotion after the reset, so pm stays 1 (ERRATA-R-5)."
       - send: ResumeMotion
         expect: {messages: [{code: 2043}]}
         status: {pm: 0}
@@ -101,6 +102,7 @@ sequences:
     section: "3.3.2"
     title: P-Stop 2 in the "Clear motion" configuration (SetPStop2Cfg(3), factory)
     needs: [stimulus:pstop2, deactivation]
+    errata: [ERRATA-R-8]
     setup:
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
@@ -287,6 +289,7 @@ sequences:
     section: "3.3.5"
     title: Operation-mode key switched to Locked, then back to Automatic
     needs: [stimulus:operation-mode, stimulus:reset]
+    errata: [ERRATA-R-9, ERRATA-R-7]
     setup:
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
@@ -320,6 +323,7 @@ sequences:
     section: "3.3.5"
     title: Operation-mode key switched to Manual, activation with the enabling device, back to Automatic
     needs: [stimulus:operation-mode, stimulus:enabling-device, stimulus:reset]
+    errata: [ERRATA-R-9, ERRATA-R-7]
     setup:
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
@@ -406,7 +410,7 @@ sequences:
         expect: {messages: [{code: 2177, payload: ["1"]}]}
         notes: "RC › ConnectionWatchdog (p. 194): [2177][1] when armed for the first time."
       - expect: {messages: [{code: 3086, payload: ["1"], port: monitoring}]}
-        notes: "No ConnectionWatchdog is sent any more (nothing else refreshes it): before 0.5 s have passed without a refresh the robot drops the TCP connection (the suite observes the close) and raises [3086][1] whether or not it is moving (§3.3.6; ERRATA-I-1)."
+        notes: "No ConnectionWatchdog is sent any more (nothing else refreshes it): when 0.5 s pass without a refresh (no ConnectionWatchdog received before the timeout) the robot drops the TCP connection (the suite observes the close) and raises [3086][1] whether or not it is moving (§3.3.6; ERRATA-I-1)."
       - send: GetStatusRobot
         expect:
           any_order: true
@@ -429,6 +433,7 @@ sequences:
     section: "3.3.7"
     title: Short supply-voltage fluctuation
     needs: [stimulus:voltage-fluctuation, stimulus:reset]
+    errata: [ERRATA-R-9]
     setup:
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
@@ -485,6 +490,7 @@ sequences:
     section: "3.3.9"
     title: Redundant safety-signal mismatch
     needs: [stimulus:redundancy-fault, stimulus:reboot, stimulus:reset]
+    errata: [ERRATA-R-9]
     setup:
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
@@ -513,7 +519,7 @@ sequences:
     section: "3.3.10"
     title: Robot moves while it should stand still in pause mode
     needs: [stimulus:standstill-fault, stimulus:reset]
-    errata: [ERRATA-I-24]
+    errata: [ERRATA-I-24, ERRATA-R-9]
     setup:
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
@@ -547,7 +553,7 @@ sequences:
     section: "3.3.11"
     title: Minor error (e.g. reset signal held too long)
     needs: [stimulus:minor-error, stimulus:reset]
-    errata: [ERRATA-I-42]
+    errata: [ERRATA-I-42, ERRATA-R-9]
     setup:
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
