@@ -49,6 +49,7 @@ from conformance.checks._replies import (
     second_control_connection_refused,
     syntax_error_rejected,
     unknown_command_rejected,
+    variant_handled,
 )
 from conformance.checks._requirements import PROTOCOL_RULES, Rule, soften_open
 from conformance.checks._sequences import ExpectedMessage, sequence_step_conformance
@@ -121,4 +122,5 @@ __all__ = [
     "timestamps_monotonic",
     "unknown_command_rejected",
     "values_of",
+    "variant_handled",
 ]

@@ -425,6 +425,37 @@ def equivalent_reply(
 
 
 @check
+def variant_handled(
+    requirement: str,
+    section: str,
+    variant: str,
+    reference: RobotMessage | None,
+    reply: RobotMessage | None,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """A variant form of a command is handled, not refused as unknown ([1001]) or malformed ([1002]).
+
+    §3.1.3 note: the '-' prefix asks the robot "to handle the command silently (i.e., without logging
+    it …)": the command is still handled. Whether the replies are identical is ``equivalent_reply``.
+    """
+    if reference is None:
+        raise ValueError("the canonical form got no reply: the suite cannot compare")
+    refusals = {UNKNOWN_COMMAND, SYNTAX_ERROR}
+    if reply is None or reply.code not in refusals or reference.code in refusals:
+        return []
+    return [
+        Deviation(
+            requirement,
+            section,
+            f"the command handled, as its canonical form ([{reference.code}])",
+            str(reply),
+            f"{variant} was refused as an unknown or malformed command",
+            transcript,
+        )
+    ]
+
+
+@check
 def second_control_connection_refused(
     requirement: str,
     section: str,

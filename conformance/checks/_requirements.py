@@ -50,9 +50,11 @@ MULTIPLE_MONITORING = Rule("PROTO-MONITOR-MULTIPLE", "3.1.2")
 # §3 intro: NUL-terminated commands; "an end-line character may replace the null terminator".
 NUL_TERMINATOR = Rule("PROTO-TERMINATOR-NUL", "3")
 EOL_TERMINATOR = Rule("PROTO-TERMINATOR-EOL", "3")
+CRLF_TERMINATOR = Rule("PROTO-TERMINATOR-CRLF", "3")  # open: one end-line character is stated
 # §3.1.3: command syntax; the '-' prefix; a name without parentheses (errata P-3).
 COMMAND_SYNTAX = Rule("PROTO-COMMAND-SYNTAX", "3.1.3")
 SILENT_PREFIX = Rule("PROTO-SILENT-PREFIX", "3.1.3")
+SILENT_PREFIX_REPLIES = Rule("PROTO-SILENT-PREFIX-REPLIES", "3.1.3")  # open (ERRATA-R-10)
 NO_PARENS = Rule("PROTO-COMMAND-NO-PARENS", "3.1.3")
 # Table 1: 3003 over-long, 1001 unknown, 1002 syntax, 1003 argument error.
 MAX_LENGTH = Rule("PROTO-MAX-LENGTH", "3.2.1")
@@ -105,8 +107,10 @@ PROTOCOL_RULES: tuple[Rule, ...] = (
     MULTIPLE_MONITORING,
     NUL_TERMINATOR,
     EOL_TERMINATOR,
+    CRLF_TERMINATOR,
     COMMAND_SYNTAX,
     SILENT_PREFIX,
+    SILENT_PREFIX_REPLIES,
     NO_PARENS,
     MAX_LENGTH,
     UNKNOWN_COMMAND,

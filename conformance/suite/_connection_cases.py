@@ -17,6 +17,7 @@ from conformance.checks import (
     status_after_command,
     syntax_error_rejected,
     unknown_command_rejected,
+    variant_handled,
 )
 from conformance.suite._cases import make_case, rule
 from conformance.suite._driver import Driver
@@ -242,9 +243,17 @@ def _reference_pair(
     title: str,
     variants: list[tuple[str, str, bytes]],
     requirements: list[str] | None = None,
+    *,
+    replies_by: str | None = None,
 ) -> Case:
-    """Canonical command vs its variants (text, label, terminator): the replies must be equivalent."""
+    """Canonical command vs its variants (text, label, terminator): the replies must be equivalent.
+
+    With ``replies_by`` the case's own requirement demands only that the variant is handled (not refused
+    as unknown or malformed) and the equivalence of the replies is judged on ``replies_by`` (an open rule
+    where no source states it, ERRATA-R-10).
+    """
     requirement, section = rule(specs, case_id.split("/", 1)[0])
+    same_replies, same_section = rule(specs, replies_by) if replies_by else (requirement, section)
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -253,17 +262,30 @@ def _reference_pair(
             reference = driver.exchange(canonical)
             observed = driver.exchange(variant, terminator=terminator)
             label = f"{variant!r} terminated by {terminator!r}"
+            if replies_by:
+                driver.judge(
+                    variant_handled,
+                    requirement,
+                    section,
+                    label,
+                    reference.message,
+                    observed.message,
+                    observed.transcript,
+                )
             driver.judge(
                 equivalent_reply,
-                requirement,
-                section,
+                same_replies,
+                same_section,
                 label,
                 reference.message,
                 observed.message,
                 observed.transcript,
             )
 
-    return make_case(specs, case_id, title, run, requirements=requirements or [], markers=["connection"])
+    extra = [replies_by] if replies_by else []
+    return make_case(
+        specs, case_id, title, run, requirements=[*(requirements or []), *extra], markers=["connection"]
+    )
 
 
 def unknown_command_case(specs: SpecSet) -> Case:
@@ -493,22 +515,24 @@ def connection_cases(specs: SpecSet) -> list[Case]:
         _reference_pair(
             specs,
             "PROTO-TERMINATOR-EOL/crlf",
-            "A command terminated by CR LF gets the same reply as with NUL",
+            "A command terminated by CR LF gets the same reply as with NUL (informational, ERRATA-R-10)",
             [
                 ("GetStatusRobot()", "GetStatusRobot()", b"\r\n"),
                 ("GetJointLimits(1)", "GetJointLimits(1)", b"\r\n"),
             ],
+            replies_by="PROTO-TERMINATOR-CRLF",
         )
     )
     cases.append(
         _reference_pair(
             specs,
             "PROTO-SILENT-PREFIX",
-            "A command with the silent prefix '-' gets the same reply",
+            "A command with the silent prefix '-' is handled (the same reply is informational)",
             [
                 ("GetStatusRobot()", "-GetStatusRobot()", b"\x00"),
                 ("GetJointLimits(1)", "-GetJointLimits(1)", b"\x00"),
             ],
+            replies_by="PROTO-SILENT-PREFIX-REPLIES",
         )
     )
     cases.append(
