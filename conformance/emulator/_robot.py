@@ -933,7 +933,22 @@ class RobotCore:
                 self.generic_command(invocation)
         except CommandRefused as refused:
             self.reply(refused.code, refused.text, command_text=echo)
+            if refused.code == 1011 and name == "SetCheckpoint":
+                self.discard_refused_checkpoint(command.args)
         self.publish_status()
+
+    def discard_refused_checkpoint(self, args: tuple[str, ...]) -> None:
+        """ERRATA-R-11: a SetCheckpoint refused in error mode will never be reached: [3040][n] follows.
+
+        DR › GetCheckpointDiscarded: [3040] reports a checkpoint that will not be reached; mecademicpy
+        3.0.3 waits for it (WaitIdle) instead of dropping its checkpoint on [1011].
+        """
+        try:
+            number = int(str(args[0]).strip()) if args else None
+        except ValueError:
+            number = None
+        if number is not None:
+            self.checkpoint_discarded(number)
 
     def answer_other_robot(self, rule: CommandRule, echo: str) -> None:
         """Meca500-only commands on an MCS500: the spec's other_robot_replies (e.g. Home → 2002)."""

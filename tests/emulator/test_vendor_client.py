@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+
 import pytest
 
 from conformance.emulator import EmulatorThread
@@ -58,3 +60,26 @@ def test_mecademicpy_runs_a_whole_session_against_the_emulator(emulator: Emulato
     finally:
         robot.Disconnect()
     assert not robot.IsConnected()
+
+
+def test_mecademicpy_wait_idle_after_an_error_raises_within_a_second(emulator: EmulatorThread) -> None:
+    # ERRATA-R-11: the SetCheckpoint that WaitIdle sends is refused with [1011] and discarded with
+    # [3040][n]; mecademicpy 3.0.3 relies on that [3040] (it does not drop its checkpoint on [1011]).
+    robot = mdr.Robot()
+    robot.Connect(address=f"127.0.0.1:{emulator.control_port}", timeout=5, disconnect_on_exception=False)
+    try:
+        robot.ActivateRobot()
+        robot.WaitActivated(timeout=5)
+        robot.MoveJoints(200, 0, 0, 0)  # joint 1 beyond +140°: [1007] → error mode
+        started = time.monotonic()
+        with pytest.raises(mdr.InterruptException):
+            robot.WaitIdle(timeout=10)  # its SetCheckpoint(8001…) gets [1011], then [3040][n]
+        assert time.monotonic() - started < 1.0
+        robot.ResetError()
+        robot.WaitErrorReset(timeout=5)
+        robot.ResumeMotion()
+        robot.WaitMotionResumed(timeout=5)
+        robot.DeactivateRobot()
+        robot.WaitDeactivated(timeout=5)
+    finally:
+        robot.Disconnect()
