@@ -63,6 +63,11 @@ class RunMemory:
             self._once.add(key)
             return True
 
+    def seen(self, key: str) -> bool:
+        """True once ``key`` was passed to :meth:`first_time`."""
+        with self._lock:
+            return key in self._once
+
     @property
     def blockers(self) -> dict[str, Blocker]:
         with self._lock:

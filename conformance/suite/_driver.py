@@ -441,13 +441,22 @@ class Driver:
         self.ctx.check_blocked(goal)
         command = self.command_spec(text)
         requirement = command.id if command is not None else f"CMD-{text.split('(')[0]}"
-        candidates = set(success) | set(reply_candidates(self.specs, command) - ASYNCHRONOUS_CODES)
+        background = background_codes(self.specs)
+        silent_before = f"setup-silent:{requirement}"
+        # Whatever comes first that is not a message of the robot's own (state, periodic, checkpoint).
+        # An endpoint that answered nothing before is not waited for long again: the state decides.
+        seconds = WAIT_SECONDS[Wait.LIVENESS if self.ctx.memory.seen(silent_before) else wait]
         mark = self.send(text)
         reply: ReceivedMessage | None
         try:
-            reply = self.wait_for(lambda r: r.code in candidates, since=mark, timeout=WAIT_SECONDS[wait])
+            reply = self.wait_for(
+                lambda r: r.code is None or (r.code not in ASYNCHRONOUS_CODES and r.code not in background),
+                since=mark,
+                timeout=seconds,
+            )
         except DeadlineExceeded:
             reply = None
+            self.ctx.memory.first_time(silent_before)
         values = self.status()
         expected = "/".join(f"[{code}]" for code in sorted(success))
         observed = "nothing" if reply is None else _shown(reply)

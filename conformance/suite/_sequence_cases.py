@@ -10,9 +10,9 @@ left active is released afterwards.
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, NoReturn
 
 from conformance.checks import (
     Deviation,
@@ -20,7 +20,7 @@ from conformance.checks import (
     sequence_step_conformance,
     status_after_command,
 )
-from conformance.engine import SuiteError
+from conformance.engine import WAIT_SECONDS, SuiteError, Wait
 from conformance.suite._cases import make_case
 from conformance.suite._driver import Driver
 from conformance.suite._errors import stimulate
@@ -37,7 +37,7 @@ if TYPE_CHECKING:
     from conformance.spec import ExpectedMessage, SequenceSpec, SpecSet, Step
 
 #: How long a step may take to produce its messages (a reboot or a connection-drop detection is slow).
-STEP_WAIT_S = 10.0
+STEP_WAIT_S = WAIT_SECONDS[Wait.STEP]
 #: Stimuli that assert a condition ("estop 1") and the command that releases it.
 RELEASES = {
     "estop": "estop 0",
@@ -152,6 +152,8 @@ def _run_step(
     robot's reaction to a physical signal has no barrier, so only its later events bound the window.
     """
     start = previous if previous is not None and not step.stimulus and not step.send else observer.marks()
+    if not judged and _setup_by_state(driver, step):
+        return start
     if step.stimulus:
         stimulate(driver, step.stimulus)
     text = ""
@@ -193,9 +195,7 @@ def _run_step(
                 label,
             )
         elif not _complete(step, messages):
-            raise SuiteError(
-                f"{sequence.id}: {label} did not produce {[m.code for m in expectation.messages]}"
-            )
+            _setup_step_failed(driver, sequence, label, expectation.messages, messages)
     if not judged:
         return start
     if step.status:
@@ -222,6 +222,60 @@ def _run_step(
                 )
             )
     return start
+
+
+#: Set-up steps whose goal is a state: they are judged by the state they leave, as the driver's own
+#: set-ups are (a wrong reply is recorded once; a state not reached blocks the case).
+_STATE_STEPS: dict[str, Callable[[Driver], object]] = {
+    "ActivateRobot()": Driver.activate,
+    "DeactivateRobot()": Driver.deactivate,
+    "ResetError()": Driver.reset_error,
+    "ResumeMotion()": Driver.resume,
+    "ClearMotion()": Driver.clear_motion,
+}
+
+
+def _setup_by_state(driver: Driver, step: Step) -> bool:
+    """Run a plain set-up command step through the driver's set-up by state; False for other steps."""
+    if step.stimulus or not step.send or step.status or step.refused:
+        return False
+    text = step.send if "(" in step.send else f"{step.send}()"
+    setup = _STATE_STEPS.get(text)
+    if setup is None:
+        return False
+    setup(driver)
+    return True
+
+
+def _setup_step_failed(
+    driver: Driver,
+    sequence: SequenceSpec,
+    label: str,
+    expected: Sequence[ExpectedMessage],
+    messages: Sequence[ReceivedMessage],
+) -> NoReturn:
+    """A set-up step of the sequence did not produce what the chapter says: the endpoint's deviation
+    when it is alive (the sequence cannot go on: its case ends on it), the link's failure otherwise."""
+    alive = driver.ctx.probe_alive()
+    if alive is None:
+        raise SuiteError(f"{sequence.id}: {label} did not produce {[m.code for m in expected]}")
+    required = [m for m in expected if not m.optional]
+    driver.judge(
+        sequence_step_conformance,
+        required,
+        messages_of(messages),
+        True,
+        sequence.id,
+        sequence.section,
+        label,
+    )
+    if not driver.ctx.deviations:  # judged complete after all (a late message): go on is not possible
+        raise SuiteError(f"{sequence.id}: {label} did not complete in time")
+    driver.ctx.block(
+        f"sequence-setup:{sequence.id}",
+        sequence.id,
+        f"{label} did not produce {[m.code for m in required]}",
+    )
 
 
 @dataclass(frozen=True)
