@@ -560,6 +560,10 @@ class _Session:
             data = self.upstream.recv(65536)
             if not data:
                 break
+            if not self.rules:
+                # Transparent: forward as received, so even an unterminated frame arrives at once.
+                self._enqueue_raw(data, 0.0, False)
+                continue
             pending += data
             *complete, pending = pending.split(b"\0")
             if complete:
