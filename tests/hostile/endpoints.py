@@ -261,7 +261,7 @@ def plausible_body(spec: CodeSpec, rng: random.Random) -> str:
     """A body of the documented shape for ``spec`` (its text, or fields of the right types), or empty."""
     payload = spec.payload
     if payload.text is not None:
-        return payload.text
+        return str(payload.text)
     if not payload.fields:
         return ""
     repeats = rng.randint(max(payload.min_count, 1), 3) if payload.repeat else 1
