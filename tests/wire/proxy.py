@@ -32,6 +32,7 @@ Rule syntax of ``--rule`` (one rule per option, words separated by blanks; an op
     drop-banner                              DropBanner: the [3000] banner is never delivered
     rewrite N REGEX REPLACEMENT              RewriteBody: re.sub on the body of [N] ("*" = every code)
     drop-command NAME                        DropCommand: command NAME(...) is never forwarded
+    delay-command SECONDS [NAME]             DelayCommand: commands (or NAME) reach the robot late
     reset-after SECONDS | reset-after-frames K   ResetAfter: reset everything, then refuse connections
     no-monitor                               do not listen on the monitoring port (refuse it)
 
@@ -444,6 +445,31 @@ class RewriteCommand(Rule):
 
 
 @dataclass
+class DelayCommand(Rule):
+    """Every command (or command ``name``) reaches the robot ``seconds`` late; later commands wait
+    behind it (order kept). Shows races between the control port and another path to the robot,
+    e.g. a stimulus sent straight to the emulator after a command still in flight."""
+
+    seconds: float
+    name: str | None = None
+
+    def describe(self) -> str:
+        what = "every command" if self.name is None else f"the command {self.name}"
+        return f"forward {what} {self.seconds} s late{self._on()}"
+
+    @property
+    def has_command_side(self) -> bool:
+        return True
+
+    def on_command(self, command: bytes, stream: Stream) -> list[bytes]:
+        name = command_name(command)
+        if self.name is None or (name is not None and name.lower() == self.name.lower()):
+            # Blocking this session's client→robot reader is what keeps the later commands behind it.
+            time.sleep(self.seconds)
+        return [command]
+
+
+@dataclass
 class ResetAfter(Rule):
     """ "Dead halfway": after ``seconds`` (counted from the first accepted connection) or after
     ``frames`` robot→client frames have been delivered, every connection is reset (SO_LINGER 0 then
@@ -631,17 +657,16 @@ class _Session:
                 self.upstream.sendall(data)
                 continue
             pending += data
-            out = bytearray()
             for command, terminator in _split_commands(pending):
                 if terminator is None:
                     pending = command
                     break
-                for rewritten in self._apply_commands(command):
-                    out += rewritten + terminator
+                # One command at a time: a rule that holds one back must not hold back those before it.
+                out = b"".join(rewritten + terminator for rewritten in self._apply_commands(command))
+                if out:
+                    self.upstream.sendall(out)
             else:
                 pending = b""
-            if out:
-                self.upstream.sendall(bytes(out))
         if pending and not self.stopping():
             self.upstream.sendall(pending)
         with contextlib.suppress(OSError):
@@ -886,6 +911,8 @@ def parse_rule(text: str) -> Rule | None:
             return RewriteBody(code, pattern=plain[1], repl=plain[2] if len(plain) > 2 else "", port=port)
         if kind == "drop-command":
             return DropCommand(plain[0], port=port)
+        if kind == "delay-command":
+            return DelayCommand(float(plain[0]), plain[1] if len(plain) > 1 else None, port=port)
         if kind == "reset-after":
             return ResetAfter(seconds=float(plain[0]))
         if kind == "reset-after-frames":

@@ -23,6 +23,7 @@ from wire.peer import DEADLINE, Peer
 from wire.proxy import (
     AddField,
     Delay,
+    DelayCommand,
     DropBanner,
     DropCode,
     DropCommand,
@@ -331,6 +332,23 @@ def test_rewrite_command_forwards_the_rewritten_command_with_its_terminator() ->
         peer.close()
 
 
+def test_delay_command_holds_back_that_command_and_those_behind_it_but_not_earlier_ones() -> None:
+    received: list[tuple[bytes, float]] = []
+
+    def answer(command: bytes) -> bytes:
+        received.append((command, time.monotonic()))
+        return b"[2097][" + command + b"]\0"
+
+    with ScriptedUpstream(answer=answer) as upstream, _through(upstream, DelayCommand(0.4, "Slow")) as proxy:
+        peer = Peer(proxy.control_port)
+        sent = time.monotonic()
+        peer.send(b"Fast()\0Slow()\0After()\0")
+        assert peer.wait_frames(3) == [b"[2097][Fast()]", b"[2097][Slow()]", b"[2097][After()]"]
+        assert received[0][1] - sent < 0.3
+        assert received[1][1] - sent >= 0.35 and received[2][1] >= received[1][1]
+        peer.close()
+
+
 def _refused(port: int) -> bool:
     try:
         socket.create_connection(("127.0.0.1", port), timeout=DEADLINE).close()
@@ -424,6 +442,7 @@ def test_reset_after_needs_exactly_one_of_seconds_and_frames() -> None:
         ("drop-banner", DropBanner()),
         ("rewrite * Motors Rotors", RewriteBody(None, pattern="Motors", repl="Rotors")),
         ("drop-command SyncCmdQueue", DropCommand("SyncCmdQueue")),
+        ("delay-command 0.1 MoveJointsRel", DelayCommand(0.1, "MoveJointsRel")),
         ("reset-after 3", ResetAfter(seconds=3.0)),
         ("reset-after-frames 10", ResetAfter(frames=10)),
         ("no-monitor", None),
