@@ -274,6 +274,11 @@ class CaseContext:
         self._check_alive()
         return self._session.get()
 
+    @property
+    def control_open(self) -> bool:
+        """True when the shared control session is connected now (using it would not reconnect)."""
+        return self._session.is_open
+
     def release_control(self) -> None:
         """Close the shared session (for cases about connection rules); the next case reconnects."""
         self._check_alive()

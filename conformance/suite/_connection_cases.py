@@ -19,6 +19,7 @@ from conformance.checks import (
     unknown_command_rejected,
     variant_handled,
 )
+from conformance.engine import WAIT_SECONDS, Wait
 from conformance.suite._cases import make_case, rule
 from conformance.suite._driver import Driver
 from conformance.transport import ControlChannel, DeadlineExceeded, LinkError, MonitoringChannel
@@ -29,7 +30,7 @@ if TYPE_CHECKING:
     from conformance.spec import SpecSet
 
 #: How long a new connection may take to say something (banner) before it counts as silent.
-FIRST_MESSAGE_WAIT_S = 3.0
+FIRST_MESSAGE_WAIT_S = WAIT_SECONDS[Wait.FIRST_MESSAGE]
 UNKNOWN_COMMAND = "MecaConformanceNoSuchCommand()"
 #: §3.1.3 / Table 1 [1002]: a parenthesis omitted (GetJointLimits runs in any state, changes nothing).
 SYNTAX_ERROR = "GetJointLimits(1"
@@ -45,6 +46,20 @@ def _first_message(channel: ControlChannel | MonitoringChannel, timeout: float) 
         return channel.wait_for(lambda _r: True, timeout=timeout).message
     except (DeadlineExceeded, LinkError):
         return None
+
+
+def _require_alive(driver: Driver, channel: ControlChannel | None, port: str) -> None:
+    """Silence on a new connection is the endpoint's deviation only when it is provably alive: it
+    answers a command on that connection, or the liveness probe. Otherwise the link failed."""
+    if channel is not None and not channel.closed:
+        try:
+            mark = channel.send("GetStatusRobot()")
+            channel.wait_for(lambda _r: True, timeout=driver.ctx.wait(Wait.LIVENESS), since=mark)
+            return
+        except LinkError:
+            pass
+    if driver.ctx.probe_alive() is None:
+        raise LinkError(f"the endpoint sent nothing on a new {port} connection and answers nothing else")
 
 
 def _received_bytes(driver: Driver, mark: int, channel: str, port: int) -> bytes:
@@ -70,6 +85,8 @@ def banner_control_case(specs: SpecSet) -> Case:
             driver.judge(message_framing, stream, "control", transcript)
             if first is None and b"[3000]" in stream:
                 return  # a banner that is there but not NUL-terminated: the framing deviation says it
+            if first is None and not stream:
+                _require_alive(driver, channel, "control")
             driver.judge(banner_received, requirement, section, "control", first, None, transcript)
             _banner_text_note(driver, first)
             if first is not None and first.code == 3000:
@@ -128,6 +145,8 @@ def banner_monitoring_case(specs: SpecSet) -> Case:
         driver.judge(message_framing, stream, "monitor", transcript)
         if first is None and b"[3000]" in stream:
             return
+        if first is None and not stream:
+            _require_alive(driver, None, "monitoring")
         driver.judge(banner_received, requirement, section, "monitoring", first, None, transcript)
         _banner_text_note(driver, first)
 

@@ -285,6 +285,14 @@ class Driver:
             return self._status_barrier(link, since, timeout, own_status)
         return self._reply_barrier(link, since, timeout)
 
+    def drain(self) -> None:
+        """Wait until every command sent so far has been answered (a barrier with nothing before it).
+
+        Without a barrier the endpoint answers (the ``reply`` fallback) there is nothing to wait for.
+        """
+        if self.ctx.memory.barrier is not BarrierMode.REPLY:
+            self.barrier(self.control.mark())
+
     def _barrier_unanswered(self, link: ControlChannel, silence: DeadlineExceeded) -> None:
         """SyncCmdQueue went unanswered: find out whether GetStatusRobot is, pick the fallback, say so."""
         mark = link.send("GetStatusRobot()")
@@ -446,6 +454,7 @@ class Driver:
         # Whatever comes first that is not a message of the robot's own (state, periodic, checkpoint).
         # An endpoint that answered nothing before is not waited for long again: the state decides.
         seconds = WAIT_SECONDS[Wait.LIVENESS if self.ctx.memory.seen(silent_before) else wait]
+        self.drain()  # a reply still due to a command sent before must not pass for this one's
         mark = self.send(text)
         reply: ReceivedMessage | None
         try:

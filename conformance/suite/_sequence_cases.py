@@ -151,6 +151,12 @@ def _run_step(
     The optional messages of a stimulus step are judged at the end of the sequence (``deferred``): a
     robot's reaction to a physical signal has no barrier, so only its later events bound the window.
     """
+    if step.stimulus and driver.ctx.control_open:
+        # The stimulus goes to another port than the commands before it: without a barrier it can
+        # overtake them (a move still in flight when the connection is dropped leaves an idle robot,
+        # and §3.3.6 then rightly sends no [3086][1]). Replies come in order on one connection, so
+        # once the barrier is answered every earlier command has been received.
+        _barrier(driver)
     start = previous if previous is not None and not step.stimulus and not step.send else observer.marks()
     if not judged and _setup_by_state(driver, step):
         return start
