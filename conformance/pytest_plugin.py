@@ -152,6 +152,9 @@ class ConformanceItem(pytest.Item):
             self.user_properties.append(("requirement", requirement))
         if result.outcome is Outcome.SKIPPED:
             pytest.skip(result.reason)
+        if result.outcome is Outcome.BLOCKED:
+            # Neither a pass nor a failure of its own: the deviation that blocks it fails its own item.
+            pytest.skip(result.reason)
         if result.outcome is Outcome.EXPECTED_DEVIATION:
             pytest.xfail("expected deviation (baseline): " + "; ".join(_deviation_lines(result)))
         if result.outcome is Outcome.DEVIATION:

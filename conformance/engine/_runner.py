@@ -391,8 +391,8 @@ class Runner:
         """A required message did not come: the endpoint's deviation if it is alive, else a link error."""
         if self.options.dry_run:
             return self._result(case, Outcome.ERROR, started, mark, context, _error_reason(silence), detail)
-        self.session.drop()  # whatever the case waited for may still come: start the next case afresh
         alive = self.session.probe_alive(self.options.scaled(WAIT_SECONDS[Wait.LIVENESS]))
+        self.session.drop()  # whatever the case waited for may still come: start the next case afresh
         if alive is None:
             reason = f"{_error_reason(silence)}; the endpoint did not answer the liveness probe either"
             return self._result(case, Outcome.ERROR, started, mark, context, reason, detail)

@@ -13,6 +13,7 @@ The seconds are those of the ``standard`` profile; ``quick`` halves them, ``thor
 | connect | 5 | a TCP connection |
 | banner | 5 | the first message of a connection (``[3000]``) |
 | first-message | 3 | anything at all from a new connection (connection rules) |
+| event | 3 | a state or event message a command causes ([2050], [2051], [3013] …) |
 | step | 10 | the messages of one safety-sequence step after its stimulus |
 | fault | 5 | the messages of a fault raised on the stimulus port |
 | liveness | 2 | any answer to the liveness probe (``GetStatusRobot``, or a new connection's banner) |
@@ -31,6 +32,7 @@ class Wait(enum.StrEnum):
     CONNECT = "connect"
     BANNER = "banner"
     FIRST_MESSAGE = "first-message"
+    EVENT = "event"
     STEP = "step"
     FAULT = "fault"
     LIVENESS = "liveness"
@@ -45,6 +47,7 @@ WAIT_SECONDS: dict[Wait, float] = {
     Wait.CONNECT: 5.0,
     Wait.BANNER: 5.0,
     Wait.FIRST_MESSAGE: 3.0,
+    Wait.EVENT: 3.0,
     Wait.STEP: 10.0,
     Wait.FAULT: 5.0,
     Wait.LIVENESS: 2.0,

@@ -27,7 +27,7 @@ from conformance.checks import (
 from conformance.engine import SuiteError
 from conformance.suite._arguments import number_text
 from conformance.suite._cases import make_case, rule
-from conformance.suite._driver import ACTIVATION_WAIT_S, Driver
+from conformance.suite._driver import ACTIVATION_WAIT_S, EVENT_WAIT_S, MOTION_WAIT_S, REPLY_WAIT_S, Driver
 from conformance.suite._errors import stimulate
 from conformance.suite._motion_plan import MotionPlanner, run_with_planner
 from conformance.transport import DeadlineExceeded, LinkError, ReceivedMessage
@@ -327,12 +327,12 @@ def queue_full(driver: Driver, planner: MotionPlanner) -> None:
     code_1000, code_section = rule(driver.specs, "CODE-1000")
     queue = driver.specs.robot.data.get("queue")
     capacity = int(queue.get("capacity", 13000)) if hasattr(queue, "get") else 13000
-    driver.await_reply("PauseMotion()", {2042}, 5.0)
+    driver.await_reply("PauseMotion()", {2042}, REPLY_WAIT_S)
     try:
         link = driver.control
         mark = link.mark()
         link.send_raw(b"Delay(0.001)\x00" * (capacity + 5))
-        window = driver.barrier(mark, timeout=30.0)
+        window = driver.barrier(mark, timeout=MOTION_WAIT_S)
         full = [m for m in window if m.code == 1000]
         driver.judge_payloads(full[:1], ())
         _expect(
@@ -369,7 +369,7 @@ def recovery_mode(ctx: CaseContext) -> None:
         if ctx.motion_allowed:
             mark = driver.control.mark()
             driver.exchange(f"SetJointVel({RECOVERY_REQUEST})")
-            _wait(driver, {2051}, mark, 3.0)
+            _wait(driver, {2051}, mark, EVENT_WAIT_S)
             _expect(
                 driver,
                 "CODE-2051",
@@ -384,7 +384,7 @@ def recovery_mode(ctx: CaseContext) -> None:
             driver, "CMD-GetRecoveryMode", "recovery mode off", read.messages, [ExpectedMessage(2122, ("0",))]
         )
         try:
-            monitor.wait_for({2050}, timeout=driver.wait_s(2.0), since=monitor_mark)
+            monitor.wait_for({2050}, timeout=driver.wait_s(EVENT_WAIT_S), since=monitor_mark)
         except DeadlineExceeded:
             pass  # judged below
         _expect(
@@ -442,7 +442,7 @@ def simulated_module(ctx: CaseContext) -> None:
             mark = monitor.mark()
             driver.exchange(text)
             try:
-                monitor.wait_for(_state_is(state), timeout=driver.wait_s(2.0), since=mark)
+                monitor.wait_for(_state_is(state), timeout=driver.wait_s(EVENT_WAIT_S), since=mark)
             except DeadlineExceeded:
                 pass  # judged below
             changes = [m for m in monitor.since(mark) if m.code == 2342][-1:]
@@ -502,7 +502,7 @@ def program_runs(ctx: CaseContext) -> None:
         )
         mark = driver.control.mark()
         driver.exchange(f"StartProgram({PROGRAM_NUMBER})")
-        _wait(driver, {3013}, mark, 5.0)
+        _wait(driver, {3013}, mark, REPLY_WAIT_S)
         _expect(
             driver,
             "CODE-2063",

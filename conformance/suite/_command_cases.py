@@ -28,7 +28,7 @@ from conformance.suite._arguments import (
     wrong_arity,
 )
 from conformance.suite._cases import make_case
-from conformance.suite._driver import Driver, Exchange
+from conformance.suite._driver import ACTIVATION_WAIT_S, REPLY_WAIT_S, Driver, Exchange
 from conformance.suite._errors import enter_error_mode, leave_error_mode
 from conformance.suite._motion_plan import CARTESIAN_MOVES, MotionPlanner
 
@@ -312,7 +312,9 @@ def accepted_case(specs: SpecSet, command: CommandSpec) -> Case:
         before = None if command.name in NOT_RESTORED else driver.read_setting(command, args)
         text = invocation(command.name, args)
         try:
-            exchange = driver.exchange(text, timeout=15.0 if command.name in STATE_BEFORE else 5.0)
+            exchange = driver.exchange(
+                text, timeout=ACTIVATION_WAIT_S if command.name in STATE_BEFORE else REPLY_WAIT_S
+            )
             success = _judge_reply(driver, command, exchange, args)
             if planner is not None and success:
                 planner.await_completion(exchange)

@@ -21,7 +21,7 @@ from conformance.checks import (
 )
 from conformance.engine import WAIT_SECONDS, Wait
 from conformance.suite._cases import make_case, rule
-from conformance.suite._driver import Driver
+from conformance.suite._driver import EVENT_WAIT_S, Driver
 from conformance.transport import ControlChannel, DeadlineExceeded, LinkError, MonitoringChannel
 
 if TYPE_CHECKING:
@@ -136,7 +136,7 @@ def banner_monitoring_case(specs: SpecSet) -> Case:
         first = _first_message(monitor, driver.wait_s(FIRST_MESSAGE_WAIT_S))
         try:
             monitor.wait_until(
-                lambda ms: sum(1 for m in ms if m.code == 2230) >= 2, timeout=driver.wait_s(2.0)
+                lambda ms: sum(1 for m in ms if m.code == 2230) >= 2, timeout=driver.wait_s(EVENT_WAIT_S)
             )
         except DeadlineExceeded:
             pass  # framing and period are judged below and by the monitoring cases
@@ -230,7 +230,7 @@ def multiple_monitoring_case(specs: SpecSet) -> Case:
             try:
                 messages = monitor.wait_until(
                     lambda ms: any(m.code == 3000 for m in ms) and sum(1 for m in ms if m.code == 2230) >= 2,
-                    timeout=driver.wait_s(3.0),
+                    timeout=driver.wait_s(EVENT_WAIT_S),
                 )
             except DeadlineExceeded:
                 messages = monitor.messages

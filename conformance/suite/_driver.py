@@ -42,6 +42,10 @@ ASYNCHRONOUS_CODES = frozenset(
 REPLY_WAIT_S = WAIT_SECONDS[Wait.REPLY]
 #: Activation and deactivation move brakes and power stages: a real robot takes a few seconds.
 ACTIVATION_WAIT_S = WAIT_SECONDS[Wait.ACTIVATION]
+#: A state or event message a command causes.
+EVENT_WAIT_S = WAIT_SECONDS[Wait.EVENT]
+#: The end of a suite move, and the queue flood's barrier.
+MOTION_WAIT_S = WAIT_SECONDS[Wait.MOTION]
 #: Set-up goals remembered for the run when the endpoint cannot be brought to them (RunMemory).
 STATUS_GOAL = "readable-status"
 ACTIVATED_GOAL = "activated"
@@ -124,6 +128,19 @@ def _status_text(values: dict[str, int]) -> str:
 
 def _activated(wanted: bool) -> Callable[[dict[str, int]], bool]:
     return lambda values: values.get("as") == (1 if wanted else 0)
+
+
+def _same_values(before: Sequence[str], after: Sequence[str]) -> bool:
+    """Two readbacks of one setting agree: the same numbers (to 1e-4, the readback's rounding), or the
+    same text where a field is not a number. Only the fields both have are compared."""
+    for old, new in zip(before, after, strict=False):
+        try:
+            if abs(float(old) - float(new)) > 1e-4 * max(1.0, abs(float(old))):
+                return False
+        except ValueError:
+            if old.strip() != new.strip():
+                return False
+    return True
 
 
 def _leading_status(message: RobotMessage) -> dict[str, int]:
@@ -570,3 +587,17 @@ class Driver:
         else:
             return
         self.exchange(f"{setter.name}({','.join(args)})")
+        # Judged by state, as the other set-ups: the setting must read back as it was, or every later
+        # case runs on a setting it did not choose. Said once per setter for the run.
+        after = self.read_setting(setter, args)
+        if after is not None and not _same_values(values, after):
+            self.ctx.report_once(
+                f"restore:{setter.name}",
+                Deviation(
+                    setter.id,
+                    setter.section,
+                    f"{setter.readback} reads back {','.join(values)} after {setter.name}({','.join(args)})",
+                    ",".join(after),
+                    "restoring a setting did not hold: later cases run on another value",
+                ),
+            )

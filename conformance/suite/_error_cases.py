@@ -16,7 +16,7 @@ from conformance.checks import (
 )
 from conformance.suite._arguments import number_text
 from conformance.suite._cases import make_case, rule
-from conformance.suite._driver import Driver
+from conformance.suite._driver import EVENT_WAIT_S, REPLY_WAIT_S, Driver
 from conformance.suite._errors import MOTION_ERROR, enter_error_mode, leave_error_mode, stimulate
 from conformance.suite._motion_plan import MOTION_WAIT_S, MotionPlanner, next_checkpoint
 from conformance.transport import DeadlineExceeded
@@ -60,7 +60,7 @@ def fault_enters(driver: Driver) -> None:
     mark = driver.control.mark()
     stimulate(driver, f"fault {MOTION_ERROR}")
     try:
-        driver.wait_for({MOTION_ERROR}, since=mark, timeout=5.0)
+        driver.wait_for({MOTION_ERROR}, since=mark, timeout=REPLY_WAIT_S)
         seen = True
     except DeadlineExceeded:
         seen = False
@@ -96,7 +96,7 @@ def joint_limit_enters(driver: Driver) -> None:
         if code != 1007:
             # Checked when the move executes (Table 1; MC › MoveJoints): the error may come later.
             try:
-                code = driver.wait_for({1007}, since=mark, timeout=5.0).code
+                code = driver.wait_for({1007}, since=mark, timeout=REPLY_WAIT_S).code
             except DeadlineExceeded:
                 pass
         spec = specs.codes.get(code) if code is not None else None
@@ -153,7 +153,7 @@ def queue_cleared(driver: Driver) -> None:
     requirement, section = rule(driver.specs, "PROTO-ERROR-MODE-CLEARS-QUEUE")
     planner = MotionPlanner(driver)
     start = planner.joints()
-    driver.await_reply("PauseMotion()", {2042}, 5.0)
+    driver.await_reply("PauseMotion()", {2042}, REPLY_WAIT_S)
     number = next_checkpoint()
     mark = driver.control.mark()
     driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joint_target()) + ")")
@@ -162,7 +162,7 @@ def queue_cleared(driver: Driver) -> None:
     try:
         driver.control.wait_for(
             lambda r: r.code == 3040 and (r.body or "").strip() == str(number),
-            timeout=driver.wait_s(3.0),
+            timeout=driver.wait_s(EVENT_WAIT_S),
             since=mark,
         )
     except DeadlineExceeded:
@@ -197,7 +197,7 @@ def reset_and_resume(driver: Driver) -> None:
     reset, reset_section = rule(driver.specs, "PROTO-ERROR-MODE-RESET")
     resume, resume_section = rule(driver.specs, "PROTO-ERROR-MODE-RESUME-NEEDED")
     enter_error_mode(driver)
-    reply = driver.await_reply("ResetError()", {2005, 2006}, 5.0)
+    reply = driver.await_reply("ResetError()", {2005, 2006}, REPLY_WAIT_S)
     if reply.code != 2005:
         driver.report(
             Deviation(
@@ -216,7 +216,7 @@ def reset_and_resume(driver: Driver) -> None:
         resume_section,
         "ResetError",
     )
-    again = driver.await_reply("ResetError()", {2005, 2006}, 5.0)
+    again = driver.await_reply("ResetError()", {2005, 2006}, REPLY_WAIT_S)
     if again.code != 2006:
         driver.report(
             Deviation(

@@ -29,7 +29,7 @@ from conformance.checks import (
     sent_on_documented_port,
     status_after_command,
 )
-from conformance.engine import SuiteError
+from conformance.engine import WAIT_SECONDS, SuiteError, Wait
 from conformance.suite._arguments import number_text
 from conformance.suite._cases import make_case, section_of
 from conformance.suite._driver import ACTIVATION_WAIT_S, REPLY_WAIT_S, Driver, documented_reply_codes
@@ -61,7 +61,7 @@ SELF_RAISED_FAULTS = (
     3050,
 )
 #: How long the fault message may take to arrive after the stimulus.
-FAULT_WAIT_S = 5.0
+FAULT_WAIT_S = WAIT_SECONDS[Wait.FAULT]
 #: Table 1: "[1025][Impossible to reset the error. Please, power-cycle the robot.]"
 NOT_RESETTABLE = 1025
 ENTER = "PROTO-ERROR-MODE-ENTER"

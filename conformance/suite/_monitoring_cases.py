@@ -26,7 +26,7 @@ from conformance.checks import (
     values_of,
 )
 from conformance.suite._cases import make_case, rule
-from conformance.suite._driver import Driver, documented_reply_codes
+from conformance.suite._driver import EVENT_WAIT_S, Driver, documented_reply_codes
 from conformance.transport import DeadlineExceeded, MonitoringChannel, ReceivedMessage
 
 if TYPE_CHECKING:
@@ -341,7 +341,7 @@ def state_change_case(specs: SpecSet) -> Case:
                 driver.activate()
             announced = _status_announcer(expected["as"])
             try:
-                received = monitor.collect(announced, timeout=driver.wait_s(3.0), since=mark)
+                received = monitor.collect(announced, timeout=driver.wait_s(EVENT_WAIT_S), since=mark)
             except DeadlineExceeded:
                 received = monitor.since(mark)
             driver.judge(
@@ -376,7 +376,7 @@ def events_case(specs: SpecSet) -> Case:
         driver.clear_motion()
         try:
             try:
-                monitor.wait_for({2044}, timeout=driver.wait_s(2.0), since=mark)
+                monitor.wait_for({2044}, timeout=driver.wait_s(EVENT_WAIT_S), since=mark)
             except DeadlineExceeded:
                 driver.report(
                     Deviation(

@@ -24,7 +24,7 @@ from conformance.checks import (
 )
 from conformance.suite._arguments import number_text
 from conformance.suite._cases import make_case, rule
-from conformance.suite._driver import ASYNCHRONOUS_CODES, Driver
+from conformance.suite._driver import ASYNCHRONOUS_CODES, EVENT_WAIT_S, REPLY_WAIT_S, Driver
 from conformance.suite._motion_plan import MOTION_WAIT_S, MotionPlanner, next_checkpoint, run_with_planner
 from conformance.transport import DeadlineExceeded
 
@@ -124,7 +124,7 @@ def checkpoints_in_order(driver: Driver, planner: MotionPlanner) -> None:
 
 
 def cleared_checkpoints(driver: Driver, planner: MotionPlanner) -> None:
-    driver.await_reply("PauseMotion()", {2042}, 5.0)
+    driver.await_reply("PauseMotion()", {2042}, REPLY_WAIT_S)
     mark = driver.control.mark()
     target = planner.joint_target()
     numbers = [next_checkpoint(), next_checkpoint()]
@@ -137,7 +137,7 @@ def cleared_checkpoints(driver: Driver, planner: MotionPlanner) -> None:
     try:
         driver.control.wait_until(
             lambda ms: wanted <= {(m.body or "").strip() for m in ms if m.code in (3030, 3040)},
-            timeout=driver.wait_s(3.0),
+            timeout=driver.wait_s(EVENT_WAIT_S),
             since=mark,
         )
     except DeadlineExceeded:
@@ -153,7 +153,7 @@ def cleared_checkpoints(driver: Driver, planner: MotionPlanner) -> None:
 def pause_keeps_queue(driver: Driver, planner: MotionPlanner) -> None:
     pause = driver.specs.commands["PauseMotion"]
     resume = driver.specs.commands["ResumeMotion"]
-    driver.await_reply("PauseMotion()", {2042}, 5.0)
+    driver.await_reply("PauseMotion()", {2042}, REPLY_WAIT_S)
     driver.judge(
         status_after_command, driver.status_message(), {"pm": 1}, pause.id, pause.section, "PauseMotion"
     )
@@ -208,7 +208,7 @@ def eob_eom(driver: Driver, planner: MotionPlanner) -> None:
             planner.checkpoint()
             if eob:
                 try:
-                    driver.wait_for({3012}, since=mark, timeout=5.0)
+                    driver.wait_for({3012}, since=mark, timeout=REPLY_WAIT_S)
                 except DeadlineExceeded:
                     pass  # judged below
             window = driver.barrier(mark)
@@ -231,7 +231,7 @@ def queued_setting_waits(driver: Driver, planner: MotionPlanner) -> None:
     start = planner.pose()
     changed = [trf[0], trf[1], trf[2] + 5.0, trf[3]]
     number = next_checkpoint()
-    driver.await_reply("PauseMotion()", {2042}, 5.0)
+    driver.await_reply("PauseMotion()", {2042}, REPLY_WAIT_S)
     try:
         driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joints()) + ")")
         driver.exchange("SetTrf(" + ",".join(number_text(v) for v in changed) + ")")
@@ -278,7 +278,7 @@ def instantaneous_setting_immediate(driver: Driver, planner: MotionPlanner) -> N
     previous = values_of(reply)[0] if reply is not None and reply.code == 2015 and reply.body else "100"
     wanted = "50" if float(previous) != 50 else "60"
     number = next_checkpoint()
-    driver.await_reply("PauseMotion()", {2042}, 5.0)
+    driver.await_reply("PauseMotion()", {2042}, REPLY_WAIT_S)
     try:
         driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joints()) + ")")
         driver.exchange(f"SetCheckpoint({number})")

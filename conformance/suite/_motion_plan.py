@@ -13,7 +13,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from conformance.checks import floats_of, values_of
-from conformance.engine import SuiteError
+from conformance.engine import WAIT_SECONDS, SuiteError, Wait
 from conformance.suite._arguments import number_text
 from conformance.suite._driver import Driver
 
@@ -29,7 +29,7 @@ STEP = 2.0
 MARGIN = 5.0
 #: Checkpoint ids the suite uses (MC › SetCheckpoint: 1–8,000).
 _CHECKPOINTS = itertools.count(7001)
-MOTION_WAIT_S = 30.0
+MOTION_WAIT_S = WAIT_SECONDS[Wait.MOTION]
 #: Moves planned in Cartesian space: they need a posture away from the stretched-arm singularity.
 CARTESIAN_MOVES = frozenset(
     {"MovePose", "MoveLin", "MoveJump", "MoveLinRelTrf", "MoveLinRelWrf", "MoveLinVelTrf", "MoveLinVelWrf"}

@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING
 
 from conformance.checks import Note
 from conformance.suite._cases import make_case
-from conformance.suite._driver import Driver
+from conformance.suite._driver import EVENT_WAIT_S, Driver
 from conformance.transport import DeadlineExceeded
 
 if TYPE_CHECKING:
@@ -29,7 +29,7 @@ def _monitor_commands(ctx: CaseContext) -> None:
     monitor = ctx.open_monitor()
     mark = monitor.send_raw(_MONITOR_PROBE.encode("ascii") + b"\x00")
     try:
-        reply = monitor.wait_for({_SERIAL_REPLY}, timeout=driver.wait_s(1.0), since=mark)
+        reply = monitor.wait_for({_SERIAL_REPLY}, timeout=driver.wait_s(EVENT_WAIT_S), since=mark)
         observed = f"{_MONITOR_PROBE} on the monitoring port was answered {reply.raw!r}"
     except DeadlineExceeded:
         observed = f"{_MONITOR_PROBE} on the monitoring port got no [{_SERIAL_REPLY}] within 1 s"

@@ -22,7 +22,7 @@ from conformance.checks import (
 )
 from conformance.engine import WAIT_SECONDS, SuiteError, Wait
 from conformance.suite._cases import make_case
-from conformance.suite._driver import Driver
+from conformance.suite._driver import REPLY_WAIT_S, Driver
 from conformance.suite._errors import stimulate
 from conformance.transport import (
     ControlChannel,
@@ -391,7 +391,7 @@ def _recover(driver: Driver, observer: _Observer, sequence: SequenceSpec, assert
     if releases or asserted:
         for text in [*releases, "reset"]:
             try:
-                driver.ctx.stimulus().send(text, timeout=driver.wait_s(5.0))
+                driver.ctx.stimulus().send(text, timeout=driver.wait_s(REPLY_WAIT_S))
             except LinkError:
                 continue
     for text in ("ConnectionWatchdog(0)", "ResetError()", "ResumeMotion()"):

@@ -61,9 +61,14 @@ class FakeEndpoint:
     ``close_after_banner`` makes it a dying endpoint: it sends the banner and closes every connection.
     """
 
-    def __init__(self, *, close_after_banner: bool = False, refuse_first: int = 0) -> None:
+    def __init__(
+        self, *, close_after_banner: bool = False, refuse_first: int = 0, ignores: Iterable[str] = ()
+    ) -> None:
         self.close_after_banner = close_after_banner
         self.refuse_first = refuse_first  # this many connections get [3001] and are closed
+        self.ignores = frozenset(ignores)  # commands it never answers (a deviating endpoint)
+        #: Once set, the endpoint still accepts and reads but sends nothing at all (not alive).
+        self.mute = threading.Event()
         self.listener = socket.create_server(("127.0.0.1", 0))
         self.port: int = self.listener.getsockname()[1]
         self.received = bytearray()
@@ -95,7 +100,8 @@ class FakeEndpoint:
             if refuse:
                 connection.sendall(b"[3001][Another user is already connected, closing connection.]\x00")
                 return
-            connection.sendall(BANNER)
+            if not self.mute.is_set():
+                connection.sendall(BANNER)
             if self.close_after_banner:
                 connection.shutdown(socket.SHUT_RDWR)
                 connection.close()
@@ -110,7 +116,10 @@ class FakeEndpoint:
                 buffer += data
                 while b"\x00" in buffer:
                     frame, buffer = buffer.split(b"\x00", 1)
-                    connection.sendall(self.reply(frame.decode("ascii", errors="replace")))
+                    command = frame.decode("ascii", errors="replace")
+                    if self.mute.is_set() or command.split("(", 1)[0].strip() in self.ignores:
+                        continue
+                    connection.sendall(self.reply(command))
         except OSError:
             return
         finally:
