@@ -83,7 +83,7 @@ def banner_control_case(specs: SpecSet) -> Case:
             stream = _received_bytes(driver, mark, "control", ctx.target.control_port)
             transcript = driver.transcript_since(mark)
             driver.judge(message_framing, stream, "control", transcript)
-            if first is None and b"[3000]" in stream:
+            if first is None and b"[3000]" in stream and ctx.deviations:
                 return  # a banner that is there but not NUL-terminated: the framing deviation says it
             if first is None and not stream:
                 _require_alive(driver, channel, "control")
@@ -143,8 +143,8 @@ def banner_monitoring_case(specs: SpecSet) -> Case:
         stream = _received_bytes(driver, mark, "monitor", ctx.target.monitor_port)
         transcript = driver.transcript_since(mark)
         driver.judge(message_framing, stream, "monitor", transcript)
-        if first is None and b"[3000]" in stream:
-            return
+        if first is None and b"[3000]" in stream and ctx.deviations:
+            return  # a banner that is there but not NUL-terminated: the framing deviation says it
         if first is None and not stream:
             _require_alive(driver, None, "monitoring")
         driver.judge(banner_received, requirement, section, "monitoring", first, None, transcript)

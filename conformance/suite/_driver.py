@@ -48,6 +48,7 @@ EVENT_WAIT_S = WAIT_SECONDS[Wait.EVENT]
 MOTION_WAIT_S = WAIT_SECONDS[Wait.MOTION]
 #: Set-up goals remembered for the run when the endpoint cannot be brought to them (RunMemory).
 STATUS_GOAL = "readable-status"
+COMMANDS_GOAL = "commands-answered"
 ACTIVATED_GOAL = "activated"
 DEACTIVATED_GOAL = "deactivated"
 NO_ERROR_GOAL = "out-of-error"
@@ -291,6 +292,7 @@ class Driver:
         failure for every case. ``own_status`` is how many [2007] the command before the barrier
         answers itself (so the status barrier waits for the one after them).
         """
+        self.ctx.check_blocked(COMMANDS_GOAL)
         link = channel if channel is not None else self.control
         memory = self.ctx.memory
         if memory.barrier is BarrierMode.SYNC:
@@ -318,7 +320,7 @@ class Driver:
             fallback = BarrierMode.STATUS
         except DeadlineExceeded:
             if not link.since(mark):
-                raise silence from None  # nothing answers at all: the engine asks whether it is alive
+                self._answers_no_command(silence)
             fallback = BarrierMode.REPLY
         self.ctx.memory.barrier = fallback
         section = self.specs.requirements["CMD-SyncCmdQueue"].section
@@ -332,6 +334,20 @@ class Driver:
                 f"the run falls back to the barrier {fallback.value}",
                 "SyncCmdQueue(n) is not answered with [2097][n] (RC › SyncCmdQueue)",
             ),
+        )
+
+    def _answers_no_command(self, silence: DeadlineExceeded) -> NoReturn:
+        """Neither SyncCmdQueue nor GetStatusRobot is answered: if the endpoint is alive all the same
+        (a new connection gets its banner), that is its deviation, once, and every later case that
+        needs an answered command is blocked; if not, the link failed."""
+        alive = self.ctx.probe_alive()
+        if alive is None:
+            raise silence
+        self._setup_failed(
+            COMMANDS_GOAL,
+            "CMD-SyncCmdQueue",
+            f"{silence.awaited}, or at least a [2007] reply to GetStatusRobot()",
+            f"no reply to either within {silence.timeout:g} s, while the endpoint is alive: {alive}",
         )
 
     def _status_barrier(
