@@ -61,6 +61,13 @@ def pytest_addoption(parser: pytest.Parser) -> None:
     group.addoption("--conformance-profile", choices=["quick", "standard", "thorough"], default="standard")
     group.addoption("--conformance-seed", type=int, default=0, metavar="N")
     group.addoption("--conformance-velocity", type=float, default=None, metavar="PERCENT")
+    group.addoption(
+        "--conformance-max-duration",
+        type=float,
+        default=None,
+        metavar="S",
+        help="the conformance items end after S seconds whatever the endpoint does (default 180 s standard)",
+    )
     group.addoption("--conformance-baseline", default=None, metavar="FILE", help="known deviations (xfail)")
     group.addoption(
         "--conformance-report-dir",
@@ -90,6 +97,9 @@ def pytest_configure(config: pytest.Config) -> None:
         velocity_percent(config.getoption("conformance_velocity"), emulated=True)
     except ValueError as error:
         raise pytest.UsageError(f"--conformance-velocity: {error}") from None
+    bound = config.getoption("conformance_max_duration")
+    if bound is not None and not bound > 0:
+        raise pytest.UsageError(f"--conformance-max-duration: must be more than 0 s, not {bound:g}")
     baseline_path = config.getoption("conformance_baseline")
     if baseline_path:
         try:
@@ -242,6 +252,7 @@ class _PluginState:
             seed=int(self.config.getoption("conformance_seed")),
             # validated in pytest_configure: cannot raise here
             velocity_percent=velocity_percent(self.config.getoption("conformance_velocity"), target.emulated),
+            max_duration_s=self.config.getoption("conformance_max_duration"),
         )
         runner = Runner(
             specs=self.specs,
