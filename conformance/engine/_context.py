@@ -100,6 +100,11 @@ class ControlSession:
             threading.Event().wait(pause)
             pause = min(pause * 2, 0.5)
 
+    def current(self) -> ControlChannel | None:
+        """The session's channel if one is open (even if the peer has just closed it), else None."""
+        with self._lock:
+            return self._channel
+
     def probe_alive(self, timeout: float) -> str | None:
         """Is the endpoint alive? How it answered (one line), or None when nothing answered.
 
@@ -278,6 +283,11 @@ class CaseContext:
     def control_open(self) -> bool:
         """True when the shared control session is connected now (using it would not reconnect)."""
         return self._session.is_open
+
+    def control_if_open(self) -> ControlChannel | None:
+        """The shared control session as it is, or None: never connects (unlike :attr:`control`)."""
+        self._check_alive()
+        return self._session.current()
 
     def release_control(self) -> None:
         """Close the shared session (for cases about connection rules); the next case reconnects."""

@@ -162,6 +162,7 @@ def _run_step(
         return start
     if step.stimulus:
         stimulate(driver, step.stimulus)
+        _await_closed_connection(driver, step.stimulus)
     text = ""
     sent_on: ControlChannel | None = None
     if step.send:
@@ -228,6 +229,25 @@ def _run_step(
                 )
             )
     return start
+
+
+#: Stimuli after which the robot closes the control connection: a reboot closes every connection
+#: (§3.3.8), a dropped connection is closed by the robot (§3.3.6).
+CLOSES_CONTROL = frozenset({"reboot", "drop-connection"})
+
+
+def _await_closed_connection(driver: Driver, stimulus: str) -> None:
+    """Wait (with a deadline) until the robot has closed the control connection the stimulus ends.
+
+    Without it the next step may send on a connection that is about to close — through a proxy the
+    close arrives a moment later — and lose the command with it. Whether the robot closes it at all is
+    judged by the sequence's own expectations, so a deadline passing here is not a verdict.
+    """
+    if stimulus.split(" ", 1)[0] not in CLOSES_CONTROL:
+        return
+    channel = driver.ctx.control_if_open()
+    if channel is not None:
+        channel.closed_by_peer(driver.wait_s(STEP_WAIT_S))
 
 
 #: Set-up steps whose goal is a state: they are judged by the state they leave, as the driver's own
