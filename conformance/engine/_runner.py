@@ -16,7 +16,7 @@ import threading
 import time
 import traceback
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from datetime import UTC, datetime
 from typing import TYPE_CHECKING, Any, Protocol
 
@@ -171,12 +171,14 @@ class Runner:
         )
         self.unreachable: str | None = None
         self._bound_at: float | None = None  # time.monotonic() by which the run ends (set at start)
+        self._banner_learnt = False  # the first connection's banner is judged once for the run
 
     # ------------------------------------------------------------------ endpoint
     def _learn_banner(self, channel: Any) -> None:
         """Banner, firmware and what must be said once: no banner, another model, uncovered firmware."""
-        if self.target.banner is not None or any("banner" in w for w in self.target.warnings):
+        if self._banner_learnt:
             return
+        self._banner_learnt = True
         try:
             banner = channel.banner
         except Exception:
@@ -536,8 +538,6 @@ def interruption(stop: BaseException) -> str:
 
 
 def _with_reason(result: CaseResult, reason: str) -> CaseResult:
-    from dataclasses import replace
-
     return replace(result, reason=reason)
 
 

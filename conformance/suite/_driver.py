@@ -469,8 +469,6 @@ class Driver:
         wait: Wait,
         goal: str,
         reached: Callable[[dict[str, int]], bool],
-        *,
-        judge_reply: bool = True,
     ) -> dict[str, int]:
         """Send a set-up command, take whatever reply comes (or none), then judge by the state it left.
 
@@ -511,7 +509,7 @@ class Driver:
                 goal, requirement, f"{text} answered {expected} and reaching '{goal}'",
                 f"reply {observed}; status then {_status_text(values)}",
             )  # fmt: skip
-        if judge_reply and (reply is None or reply.code not in success):
+        if reply is None or reply.code not in success:
             self.ctx.report_once(
                 f"setup-reply:{requirement}",
                 Deviation(
