@@ -244,7 +244,9 @@ class CaseContext:
         self._check_alive()
         if self.options.dry_run:
             return None
-        return self._session.probe_alive(self.timeout(WAIT_SECONDS[Wait.LIVENESS]))
+        # Not capped by the case's deadline: the runner gives a case that much grace to reach its
+        # verdict after its waits ended (runner.VERDICT_GRACE_S).
+        return self._session.probe_alive(self.options.scaled(WAIT_SECONDS[Wait.LIVENESS]))
 
     def check_blocked(self, goal: str) -> None:
         """End the case ``blocked`` when an earlier case found ``goal`` unreachable on this endpoint."""

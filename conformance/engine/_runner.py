@@ -15,7 +15,7 @@ import re
 import threading
 import time
 import traceback
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from datetime import UTC, datetime
 from typing import TYPE_CHECKING, Any, Protocol
@@ -51,6 +51,10 @@ EXIT_ERROR = 2
 
 #: After the deadline the case's channels are closed; this long more is given for its thread to end.
 DEADLINE_GRACE_S = 2.0
+#: Past its deadline a case still has this long (standard profile, scaled) to reach its verdict: its
+#: waits end at the deadline, and a silence must then be put to the liveness probe (two waits) before
+#: it is called a deviation — the probe's time is not taken from the wait it judges.
+VERDICT_GRACE_S = 2 * WAIT_SECONDS[Wait.LIVENESS] + 0.5
 
 #: The firmware version in a banner: "v" then major.minor.patch[.build] ("Connected to MCS500 R1
 #: v11.1.4"). The "v" is required: a bare dotted number in a third-party banner is as likely an address.
@@ -87,7 +91,12 @@ class RunRecord:
 
     @property
     def complete(self) -> bool:
-        return self.finished_monotonic is not None and len(self.results) == len(self.cases)
+        """Every selected case ran to its result (an interrupted run fills the rest as not run)."""
+        return (
+            self.finished_monotonic is not None
+            and len(self.results) == len(self.cases)
+            and not self.interrupted
+        )
 
     def counts(self) -> dict[Outcome, int]:
         counts = dict.fromkeys(Outcome, 0)
@@ -220,7 +229,7 @@ class Runner:
                 "expect deviations where the models differ"
             )
         firmware = getattr(profile, "firmware", None)
-        manual = str(firmware.get("manual_firmware", "")) if isinstance(firmware, dict) else ""
+        manual = str(firmware.get("manual_firmware", "")) if isinstance(firmware, Mapping) else ""
         if version is not None and manual and version.group(1).split(".")[0] != manual.split(".")[0]:
             self.target.warnings.append(
                 f"the banner names firmware {version.group(1)}; the specs follow firmware "
@@ -288,8 +297,9 @@ class Runner:
 
         worker = threading.Thread(target=body, name=f"case {case.id}", daemon=True)
         worker.start()
+        grace = self.options.scaled(VERDICT_GRACE_S)
         try:
-            if not finished.wait(max(0.0, context.deadline - time.monotonic())):
+            if not finished.wait(max(0.0, context.deadline + grace - time.monotonic())):
                 execution.timed_out = True
                 budget = self.options.scaled(case.budget_s)
                 context.expire(f"the case ran past its time budget of {budget:g} s")

@@ -92,7 +92,9 @@ def banner_control_case(specs: SpecSet) -> Case:
             if first is not None and first.code == 3000:
                 # Table 2: "Sent only at initial connection" — not again on the same connection.
                 exchange = driver.exchange("GetStatusRobot()", channel=channel)
-                again = [m for m in exchange.robot_messages() if m.code == 3000]
+                # Every [3000] of the connection after the first: one right behind the first is
+                # already buffered before the exchange, so the exchange's window alone would miss it.
+                again = [m.message for m in channel.messages if m.code == 3000][1:]
                 if again:
                     driver.report(
                         Deviation(

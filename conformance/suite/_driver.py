@@ -343,7 +343,7 @@ class Driver:
         alive = self.ctx.probe_alive()
         if alive is None:
             raise silence
-        self._setup_failed(
+        self.setup_failed(
             COMMANDS_GOAL,
             "CMD-SyncCmdQueue",
             f"{silence.awaited}, or at least a [2007] reply to GetStatusRobot()",
@@ -412,7 +412,7 @@ class Driver:
         except DeadlineExceeded as silence:
             if self.ctx.probe_alive() is None:
                 raise
-            self._setup_failed(
+            self.setup_failed(
                 STATUS_GOAL,
                 "CMD-GetStatusRobot",
                 "a [2007] reply to GetStatusRobot()",
@@ -423,7 +423,7 @@ class Driver:
                 values = _leading_status(received.message)
                 if values:
                     return values
-        self._setup_failed(
+        self.setup_failed(
             STATUS_GOAL,
             "CMD-GetStatusRobot",
             "a [2007] reply to GetStatusRobot() with the status fields (§3.2.2)",
@@ -444,7 +444,7 @@ class Driver:
         mark = self.send(text)
         return self.wait_for(lambda r: r.code in candidates, since=mark, timeout=timeout)
 
-    def _setup_failed(self, goal: str, requirement: str, expected: str, observed: str) -> NoReturn:
+    def setup_failed(self, goal: str, requirement: str, expected: str, observed: str) -> NoReturn:
         """The endpoint cannot be brought to ``goal``: one deviation, then this and later cases blocked."""
         self.ctx.report_once(
             f"setup-failed:{goal}",
@@ -505,7 +505,7 @@ class Driver:
                 # A documented refusal: the state before did not allow the command (a fault that
                 # cannot be reset, …). The suite's own state management failed, not the endpoint.
                 raise SuiteError(f"{text} was refused with {observed}: the set-up cannot reach '{goal}'")
-            self._setup_failed(
+            self.setup_failed(
                 goal, requirement, f"{text} answered {expected} and reaching '{goal}'",
                 f"reply {observed}; status then {_status_text(values)}",
             )  # fmt: skip
@@ -569,7 +569,7 @@ class Driver:
             goal = ACTIVATED_GOAL if activated else DEACTIVATED_GOAL
             text = "ActivateRobot()" if activated else "DeactivateRobot()"
             requirement = "CMD-ActivateRobot" if activated else "CMD-DeactivateRobot"
-            self._setup_failed(goal, requirement, f"as={int(activated)} after {text}", _status_text(values))
+            self.setup_failed(goal, requirement, f"as={int(activated)} after {text}", _status_text(values))
         return values
 
     # ------------------------------------------------------------------ settings

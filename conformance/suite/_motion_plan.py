@@ -16,6 +16,7 @@ from conformance.checks import floats_of, values_of
 from conformance.engine import WAIT_SECONDS, SuiteError, Wait
 from conformance.suite._arguments import number_text
 from conformance.suite._driver import Driver
+from conformance.transport import DeadlineExceeded
 
 if TYPE_CHECKING:
     from conformance.engine import CaseContext
@@ -30,6 +31,8 @@ MARGIN = 5.0
 #: Checkpoint ids the suite uses (MC › SetCheckpoint: 1–8,000).
 _CHECKPOINTS = itertools.count(7001)
 MOTION_WAIT_S = WAIT_SECONDS[Wait.MOTION]
+#: The set-up goal of every case that waits for the end of a move (RunMemory).
+CHECKPOINT_GOAL = "checkpoints-reached"
 #: Moves planned in Cartesian space: they need a posture away from the stretched-arm singularity.
 CARTESIAN_MOVES = frozenset(
     {"MovePose", "MoveLin", "MoveJump", "MoveLinRelTrf", "MoveLinRelWrf", "MoveLinVelTrf", "MoveLinVelWrf"}
@@ -156,11 +159,26 @@ class MotionPlanner:
     # ------------------------------------------------------------------ waiting
     def checkpoint(self, timeout: float = MOTION_WAIT_S) -> int:
         """Queue a checkpoint and wait until the robot reports it reached ([3030][n])."""
+        self.driver.ctx.check_blocked(CHECKPOINT_GOAL)
         number = next_checkpoint()
         mark = self.driver.send(f"SetCheckpoint({number})")
-        self.driver.wait_for(
-            lambda r: r.code == 3030 and (r.body or "").strip() == str(number), since=mark, timeout=timeout
-        )
+        try:
+            self.driver.wait_for(
+                lambda r: r.code == 3030 and (r.body or "").strip() == str(number),
+                since=mark,
+                timeout=timeout,
+            )
+        except DeadlineExceeded as silence:
+            # MC › SetCheckpoint: [3030][n] once the motion queued before it has run. Without it the
+            # suite cannot know when a move ended: every motion case needs it (a shared set-up).
+            if self.driver.ctx.probe_alive() is None:
+                raise
+            self.driver.setup_failed(
+                CHECKPOINT_GOAL,
+                "CMD-SetCheckpoint",
+                f"[3030][{number}] once the motion queued before SetCheckpoint({number}) has run",
+                f"nothing within {silence.timeout:g} s",
+            )
         return number
 
     def await_completion(self, exchange: Exchange) -> None:
