@@ -36,7 +36,8 @@ HARD_TIMEOUT_S = 90.0
 
 #: Shared paths in few cases: the banners (both ports), an unknown command ([1001]), accepted and
 #: refused commands ([1005], [1003]), activation, a data request that needs activation, a motion, a
-#: monitoring case and one safety sequence (run only where the emulator's stimulus port is offered).
+#: monitoring case, one safety sequence (run only where the emulator's stimulus port is offered) and
+#: PROTO-MESSAGE-FORMAT, which judges every message of the run (grammar, framing, ASCII).
 SELECTION = ",".join(
     [
         "PROTO-BANNER*",
@@ -48,6 +49,7 @@ SELECTION = ",".join(
         "CMD-MoveJoints/reached",
         "MON-INTERVAL",
         "SEQ-ESTOP",
+        "PROTO-MESSAGE-FORMAT",
     ]
 )
 
@@ -60,6 +62,8 @@ class Kind:
     #: The endpoint fails as a link (closes, resets, never talks): no deviation may blame it for that.
     link_failure: bool = False
     factory: Callable[[], AbstractContextManager[HostileEndpoint]] | None = None
+    #: A requirement that must carry a deviation (where one is certain whatever the seed).
+    requirement: str | None = None
 
 
 KINDS = [
@@ -73,7 +77,7 @@ KINDS = [
     Kind("silent", frozenset({2}), link_failure=True),
     # A valid banner on every new connection proves it alive; its silence to commands is a deviation
     # on the requirement that asked for the reply (CMD-SyncCmdQueue, CMD-GetStatusRobot) -> 1.
-    Kind("never_answers", frozenset({1})),
+    Kind("never_answers", frozenset({1}), requirement="CMD-SyncCmdQueue"),
     # A banner-like start that never ends, then frame-like bytes without NUL: the banner is missing and
     # the shared set-ups fail on an endpoint that is connected and talking -> 1.
     Kind("flood_without_terminators", frozenset({1})),
@@ -87,12 +91,12 @@ KINDS = [
     # Sends the banner, then closes every connection: a link that fails, not a deviating robot -> 2.
     Kind("banner_then_close", frozenset({2}), link_failure=True),
     # The control port works, the monitoring port refuses: PROTO-MONITOR-PORT deviation -> 1.
-    Kind("monitor_refuses", frozenset({1})),
+    Kind("monitor_refuses", frozenset({1}), requirement="PROTO-MONITOR-PORT"),
     # The emulator with HTML and terminal escapes appended to every descriptive text (banner, error
-    # texts): the codes and numeric bodies are right and the manual does not constrain the wording of
-    # texts, so the run is conformant (the banner text is recorded as informational) -> 0. What this
-    # kind tests is that the texts reach the console escaped and report.json as data.
-    Kind("hostile_texts", frozenset({0})),
+    # texts): the wording of a text is never a deviation (PROTO-CODE-ONLY), but ESC and BEL are control
+    # bytes, which PROTO-ASCII forbids in any message -> 1 (found by PROTO-MESSAGE-FORMAT). The other
+    # test below checks that the texts reach the console escaped and report.json as data.
+    Kind("hostile_texts", frozenset({1}), requirement="PROTO-ASCII"),
 ]
 assert {kind.name for kind in KINDS} == set(HOSTILE_ENDPOINTS), "every hostile kind has its test"
 
@@ -184,6 +188,9 @@ def test_a_run_against_a_hostile_endpoint_ends_in_its_bound_with_an_honest_repor
         assert "error" in outcomes, f"the reset was not reached: choose a longer selection\n{described}"
     if kind.exit_codes == frozenset({1}):
         assert report["summary"]["deviations"] >= 1, described
+    if kind.requirement is not None:
+        found = {d["requirement"] for case in report["cases"] for d in case["deviations"]}
+        assert kind.requirement in found, described
 
 
 def test_hostile_texts_reach_the_console_escaped_and_the_report_as_data(tmp_path: Path) -> None:
