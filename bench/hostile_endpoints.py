@@ -12,6 +12,9 @@ report.json was written at all. The goals: every run ends well within the timeou
 a crash), and always leaves a report.json.
 
     python3 bench/hostile_endpoints.py [--profile quick|standard|thorough] [--only KIND] [--timeout 900]
+                                       [--max-duration S] [--select EXPR]
+
+The last line gives the clean run's wall time and the slowest hostile kind's against the run's bound.
 """
 
 from __future__ import annotations
@@ -87,9 +90,16 @@ class Outcome(NamedTuple):
     summary: dict[str, int] | None
     report: bool
     error: str | None
+    bound_s: float | None = None  # the run's bound as report.json states it (suite.bound_s)
 
 
-def run_kind(kind: str, profile: str | None, timeout: float) -> Outcome:
+def run_kind(
+    kind: str,
+    profile: str | None,
+    timeout: float,
+    max_duration: float | None = None,
+    select: str | None = None,
+) -> Outcome:
     serve, _ = KINDS[kind]
     with tempfile.TemporaryDirectory(prefix=f"hostile-{kind}-") as report_dir, serve() as ports:
         command = [sys.executable, "-m", "conformance", "run", "--target", "127.0.0.1"]
@@ -97,6 +107,10 @@ def run_kind(kind: str, profile: str | None, timeout: float) -> Outcome:
         command += ["--allow-motion", "--report-dir", report_dir]
         if profile:
             command += ["--profile", profile]
+        if max_duration is not None:
+            command += ["--max-duration", f"{max_duration:g}"]
+        if select:
+            command += ["--select", select]
         started = time.monotonic()
         # Its own session, so that a timeout kills the run and anything it started, not this script.
         process = subprocess.Popen(
@@ -119,6 +133,7 @@ def run_kind(kind: str, profile: str | None, timeout: float) -> Outcome:
         wall = time.monotonic() - started
         report_path = Path(report_dir) / "report.json"
         summary = None
+        bound: float | None = None
         # The run's own words when it failed as a whole; stderr otherwise carries progress lines.
         lines = [line for line in (stderr or "").splitlines() if line.strip() and not line.startswith("[")]
         error = lines[-1] if lines and exit_code not in (0, 1) else None
@@ -126,13 +141,23 @@ def run_kind(kind: str, profile: str | None, timeout: float) -> Outcome:
             try:
                 data = json.loads(report_path.read_text())
                 summary = data.get("summary")
+                bound = (data.get("suite") or {}).get("bound_s")
                 error = data.get("error") or error
             except (OSError, ValueError) as exc:
                 error = f"unreadable report.json: {exc}"
-        return Outcome(kind, wall, exit_code, summary, report_path.exists(), error)
+        return Outcome(kind, wall, exit_code, summary, report_path.exists(), error, bound)
 
 
-_COUNTS = ("cases", "passed", "deviations", "expected_deviations", "informational", "skipped", "errors")
+_COUNTS = (
+    "cases",
+    "passed",
+    "deviations",
+    "expected_deviations",
+    "informational",
+    "blocked",
+    "skipped",
+    "errors",
+)
 
 
 def _line(outcome: Outcome) -> str:
@@ -149,6 +174,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--profile", choices=("quick", "standard", "thorough"), default=None)
     parser.add_argument("--only", action="append", choices=sorted(KINDS), help="only this kind (repeatable)")
     parser.add_argument("--timeout", type=float, default=900.0, help="hard limit per run, seconds")
+    parser.add_argument("--max-duration", type=float, default=None, help="the run's bound (--max-duration)")
+    parser.add_argument("--select", default=None, help="only these cases (--select)")
     parser.add_argument("--list", action="store_true", help="list the kinds and what they do")
     args = parser.parse_args(argv)
     if args.list:
@@ -158,9 +185,28 @@ def main(argv: list[str] | None = None) -> int:
     kinds = args.only or list(KINDS)
     header = " ".join(f"{name[:6]:>6}" for name in _COUNTS)
     print(f"{'kind':<26} {'wall s':>8} {'exit':>6} {header} {'report':>6}", flush=True)
+    outcomes = []
     for kind in kinds:
-        print(_line(run_kind(kind, args.profile, args.timeout)), flush=True)
+        outcome = run_kind(kind, args.profile, args.timeout, args.max_duration, args.select)
+        outcomes.append(outcome)
+        print(_line(outcome), flush=True)
+    print(_timing_line(outcomes), flush=True)
     return 0
+
+
+def _timing_line(outcomes: list[Outcome]) -> str:
+    """The clean run's wall time, and the slowest hostile kind's against the run's bound."""
+    clean = next((o for o in outcomes if o.kind == "emulator"), None)
+    hostile = [o for o in outcomes if o.kind in HOSTILE_ENDPOINTS]
+    parts = [f"clean run {clean.wall_s:.1f} s" if clean else "clean run not measured"]
+    if hostile:
+        slowest = max(hostile, key=lambda o: o.wall_s)
+        bound = slowest.bound_s if slowest.bound_s is not None else max((o.bound_s or 0.0) for o in outcomes)
+        ratio = f" ({100.0 * slowest.wall_s / bound:.0f} % of it)" if bound else ""
+        parts.append(
+            f"slowest hostile kind {slowest.kind} {slowest.wall_s:.1f} s vs the bound {bound:g} s{ratio}"
+        )
+    return "; ".join(parts)
 
 
 if __name__ == "__main__":
