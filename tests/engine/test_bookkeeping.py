@@ -171,7 +171,8 @@ def test_sigterm_interrupts_the_run_and_leaves_report_junit_and_capture(tmp_path
     assert report["suite"]["interrupted"] is True
     assert report["suite"]["interrupted_by"] == "SIGTERM"
     assert "SIGTERM" in (report["error"] or "")
-    assert report["suite"]["complete"] is False
+    not_run = [case for case in report["cases"] if case["reason"] == "not run: the run was interrupted"]
+    assert not_run and all(case["outcome"] == "skipped" for case in not_run), report["summary"]
     capture = report_dir / "capture.pcap"
     assert capture.exists() and capture.stat().st_size > 24  # more than the pcap global header
     assert (report_dir / "junit.xml").exists()
