@@ -173,6 +173,8 @@ def _lost(channel: Any) -> bool:
     return False
 
 
+#: A case with this little time left had its waits cut short by its deadline.
+_OUT_OF_TIME_S = 0.02
 #: The set-up goal of every case that needs a monitoring connection.
 MONITOR_PORT_GOAL = "monitoring-port"
 
@@ -228,6 +230,15 @@ class CaseContext:
     def timeout(self, seconds: float) -> float:
         """A wait of ``seconds`` under the standard profile, scaled and capped by the case deadline."""
         return max(0.001, min(self.options.scaled(seconds), self.remaining()))
+
+    def judge_silence(self, silence: Exception) -> None:
+        """Before a silence becomes a verdict: was the wait cut short by the case's own deadline?
+
+        Then the endpoint was not given its full wait (a slow endpoint, a case with too little budget
+        left): the case ends as ``error`` (deadline exceeded), never as the endpoint's deviation.
+        """
+        if self.remaining() <= _OUT_OF_TIME_S:
+            raise CaseDeadlineExceeded(f"the case's time budget ran out while waiting ({silence})")
 
     def wait(self, kind: Wait) -> float:
         """The deadline of a wait of ``kind`` (the table of :mod:`conformance.engine._waits`), scaled."""

@@ -403,6 +403,13 @@ class Runner:
         """A required message did not come: the endpoint's deviation if it is alive, else a link error."""
         if self.options.dry_run:
             return self._result(case, Outcome.ERROR, started, mark, context, _error_reason(silence), detail)
+        if context.remaining() <= 0.02:  # the wait was cut short by the case's deadline: not a verdict
+            budget = self.options.scaled(case.budget_s)
+            reason = (
+                f"deadline exceeded: the case's time budget of {budget:g} s ran out while waiting ({silence})"
+            )
+            self.session.drop()
+            return self._result(case, Outcome.ERROR, started, mark, context, reason, detail)
         alive = self.session.probe_alive(self.options.scaled(WAIT_SECONDS[Wait.LIVENESS]))
         self.session.drop()  # whatever the case waited for may still come: start the next case afresh
         if alive is None:

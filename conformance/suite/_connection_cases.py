@@ -51,6 +51,7 @@ def _first_message(channel: ControlChannel | MonitoringChannel, timeout: float) 
 def _require_alive(driver: Driver, channel: ControlChannel | None, port: str) -> None:
     """Silence on a new connection is the endpoint's deviation only when it is provably alive: it
     answers a command on that connection, or the liveness probe. Otherwise the link failed."""
+    driver.ctx.judge_silence(LinkError(f"nothing on a new {port} connection"))
     if channel is not None and not channel.closed:
         try:
             mark = channel.send("GetStatusRobot()")

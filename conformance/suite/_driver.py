@@ -314,6 +314,7 @@ class Driver:
 
     def _barrier_unanswered(self, link: ControlChannel, silence: DeadlineExceeded) -> None:
         """SyncCmdQueue went unanswered: find out whether GetStatusRobot is, pick the fallback, say so."""
+        self.ctx.judge_silence(silence)
         mark = link.send("GetStatusRobot()")
         try:
             link.wait_for(lambda r: r.code == 2007, timeout=self.ctx.wait(Wait.LIVENESS), since=mark)
@@ -410,6 +411,7 @@ class Driver:
         try:
             exchange = self.exchange("GetStatusRobot()", check_payload=False)
         except DeadlineExceeded as silence:
+            self.ctx.judge_silence(silence)
             if self.ctx.probe_alive() is None:
                 raise
             self.setup_failed(
@@ -494,7 +496,8 @@ class Driver:
                 since=mark,
                 timeout=seconds,
             )
-        except DeadlineExceeded:
+        except DeadlineExceeded as silence:
+            self.ctx.judge_silence(silence)
             reply = None
             self.ctx.memory.first_time(silent_before)
         values = self.status()

@@ -159,27 +159,42 @@ class MotionPlanner:
     # ------------------------------------------------------------------ waiting
     def checkpoint(self, timeout: float = MOTION_WAIT_S) -> int:
         """Queue a checkpoint and wait until the robot reports it reached ([3030][n])."""
-        self.driver.ctx.check_blocked(CHECKPOINT_GOAL)
+        ctx = self.driver.ctx
+        ctx.check_blocked(CHECKPOINT_GOAL)
         number = next_checkpoint()
         mark = self.driver.send(f"SetCheckpoint({number})")
+        # Leave enough of the case's budget to ask the robot's state when the checkpoint does not come.
+        reserve = ctx.options.scaled(2 * WAIT_SECONDS[Wait.REPLY])
+        waited = min(ctx.options.scaled(timeout), max(0.5, ctx.remaining() - reserve))
         try:
-            self.driver.wait_for(
+            self.driver.control.wait_for(
                 lambda r: r.code == 3030 and (r.body or "").strip() == str(number),
                 since=mark,
-                timeout=timeout,
+                timeout=waited,
             )
         except DeadlineExceeded as silence:
-            # MC › SetCheckpoint: [3030][n] once the motion queued before it has run. Without it the
-            # suite cannot know when a move ended: every motion case needs it (a shared set-up).
-            if self.driver.ctx.probe_alive() is None:
-                raise
-            self.driver.setup_failed(
-                CHECKPOINT_GOAL,
-                "CMD-SetCheckpoint",
-                f"[3030][{number}] once the motion queued before SetCheckpoint({number}) has run",
-                f"nothing within {silence.timeout:g} s",
-            )
+            self._checkpoint_missing(number, silence)
         return number
+
+    def _checkpoint_missing(self, number: int, silence: DeadlineExceeded) -> None:
+        """MC › SetCheckpoint: [3030][n] once the motion queued before it has run. Without it the suite
+        cannot know when a move ended, so every motion case needs it (a shared set-up). Judged by state:
+        a robot still busy (eob 0) or paused has not reached the checkpoint yet — no verdict; an idle one
+        that did not report it broke the rule."""
+        ctx = self.driver.ctx
+        ctx.judge_silence(silence)
+        values = self.driver.status()  # answered: the endpoint is alive
+        if values.get("eob") == 0 or values.get("pm") == 1 or values.get("es") == 1:
+            raise SuiteError(
+                f"SetCheckpoint({number}) not reached within {silence.timeout:g} s while the robot is "
+                f"still busy or stopped ({values}): the case's budget is too short for this motion"
+            )
+        self.driver.setup_failed(
+            CHECKPOINT_GOAL,
+            "CMD-SetCheckpoint",
+            f"[3030][{number}] once the motion queued before SetCheckpoint({number}) has run",
+            f"nothing within {silence.timeout:g} s, and the robot is idle (eob=1)",
+        )
 
     def await_completion(self, exchange: Exchange) -> None:
         """Wait until the motion accepted in ``exchange`` (and everything queued before) has run."""

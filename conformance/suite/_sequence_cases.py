@@ -282,6 +282,7 @@ def _setup_step_failed(
 ) -> NoReturn:
     """A set-up step of the sequence did not produce what the chapter says: the endpoint's deviation
     when it is alive (the sequence cannot go on: its case ends on it), the link's failure otherwise."""
+    driver.ctx.judge_silence(SuiteError(f"{sequence.id}: {label}"))
     alive = driver.ctx.probe_alive()
     if alive is None:
         raise SuiteError(f"{sequence.id}: {label} did not produce {[m.code for m in expected]}")
