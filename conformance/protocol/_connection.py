@@ -14,9 +14,9 @@ from dataclasses import dataclass
 from typing import Generic, TypeVar
 
 from conformance.protocol._commands import Command, ParsedCommand, encode_command, parse_command
-from conformance.protocol._framing import Frame, FrameDecoder, FrameTooLong
+from conformance.protocol._framing import NUL, Frame, FrameDecoder, FrameTooLong
 from conformance.protocol._issues import IssueRule, ProtocolIssue
-from conformance.protocol._messages import RobotMessage, encode_message, parse_message
+from conformance.protocol._messages import RobotMessage, encode_message, parse_message, well_formed_message
 
 
 class _Sentinel(enum.Enum):
@@ -135,6 +135,18 @@ class ClientConnection(_StreamConnection[MessageReceived | MalformedMessage]):
     def send_command(self, cmd: Command, terminator: bytes = b"\x00") -> bytes:
         return encode_command(cmd, terminator)
 
+    def receive_data(self, data: bytes) -> None:
+        # The hot path of a monitoring stream: one split of the chunk on NUL (§3.2.3), one match per
+        # frame; frames with anything to report, over-long frames and the end go the general way.
+        frames = None if self._ended or not data else self._decoder.split_nul(data)
+        if frames is None:
+            super().receive_data(data)
+            return
+        append = self._events.append
+        for raw in frames:
+            message = well_formed_message(raw)
+            append(self._frame(Frame(raw, NUL)) if message is None else _message_received(message, raw))
+
     def _frame(self, frame: Frame) -> MessageReceived | MalformedMessage:
         parsed = parse_message(frame.data)
         if parsed.message is None:
@@ -160,6 +172,19 @@ class RobotConnection(_StreamConnection[CommandReceived | MalformedCommand | Com
 
     def _too_long(self, event: FrameTooLong) -> CommandTooLong:
         return CommandTooLong(event.length, event.prefix)
+
+
+_new = object.__new__
+
+
+def _message_received(message: RobotMessage, raw: bytes) -> MessageReceived:
+    """``MessageReceived(message, raw)`` without the frozen ``__init__``'s ``object.__setattr__`` calls."""
+    event = _new(MessageReceived)
+    fields = event.__dict__
+    fields["message"] = message
+    fields["raw"] = raw
+    fields["issues"] = ()
+    return event
 
 
 def _command_event(frame: Frame) -> CommandReceived | MalformedCommand:

@@ -10,8 +10,11 @@ no blank spaces in any of these messages".
 from __future__ import annotations
 
 import enum
-from collections.abc import Mapping
+import operator
+import re
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from itertools import cycle
 
 from conformance.protocol._issues import IssueRule, ProtocolIssue
 from conformance.protocol._numbers import MAX_DECIMALS, decimals_of, parse_float, parse_int
@@ -43,17 +46,47 @@ class ParsedMessage:
     issues: tuple[ProtocolIssue, ...] = ()
 
 
+_new = object.__new__
+
+
+def _robot_message(code: int, body: str) -> RobotMessage:
+    """``RobotMessage(code, body)`` without the frozen ``__init__``'s ``object.__setattr__`` calls."""
+    message = _new(RobotMessage)
+    fields = message.__dict__
+    fields["code"] = code
+    fields["body"] = body
+    return message
+
+
+#: A frame with nothing to report: "[", four ASCII digits, "][", printable ASCII, "]" (§3.2). Such a
+#: frame has no non-ASCII or control byte, its code is four digits, nothing stands between the brackets
+#: and the body runs to its last byte, the last "]": exactly the frames the rules below pass silently.
+_WELL_FORMED = re.compile(rb"\[([0-9]{4})\]\[([ -~]*)\]").fullmatch
+_NON_ASCII = re.compile(b"[\x80-\xff]").search
+_CONTROL = re.compile(b"[\x00-\x1f\x7f]").search
+
+
+def well_formed_message(frame: bytes) -> RobotMessage | None:
+    """The message of a frame that breaks no rule of §3.2, or None (then :func:`parse_message` says why)."""
+    match = _WELL_FORMED(frame)
+    if match is None:
+        return None
+    return _robot_message(int(match[1]), match[2].decode("ascii"))
+
+
 def _check_text(frame: bytes, issues: list[ProtocolIssue]) -> str:
-    for offset, byte in enumerate(frame):
-        if byte >= 0x80:
-            issues.append(ProtocolIssue(IssueRule.NOT_ASCII, f"byte 0x{byte:02x} is not ASCII", offset))
-            break
-    for offset, byte in enumerate(frame):
-        if byte < 0x20 or byte == 0x7F:
-            issues.append(
-                ProtocolIssue(IssueRule.CONTROL_CHARACTER, f"control byte 0x{byte:02x} in a message", offset)
-            )
-            break
+    # §3: ASCII strings; the first offending byte of each kind is reported.
+    non_ascii = _NON_ASCII(frame)
+    if non_ascii is not None:
+        offset = non_ascii.start()
+        issues.append(ProtocolIssue(IssueRule.NOT_ASCII, f"byte 0x{frame[offset]:02x} is not ASCII", offset))
+    control = _CONTROL(frame)
+    if control is not None:
+        offset = control.start()
+        byte = frame[offset]
+        issues.append(
+            ProtocolIssue(IssueRule.CONTROL_CHARACTER, f"control byte 0x{byte:02x} in a message", offset)
+        )
     return frame.decode("ascii", errors="replace")
 
 
@@ -63,6 +96,9 @@ def parse_message(frame: bytes) -> ParsedMessage:
     The body runs to the *last* ``]`` of the frame, as the vendor client reads it, so that a JSON-ish
     payload with brackets stays intact; anything after that bracket is a trailing-bytes issue.
     """
+    message = well_formed_message(frame)
+    if message is not None:
+        return ParsedMessage(message)
     issues: list[ProtocolIssue] = []
     text = _check_text(frame, issues)
     if not text.startswith("["):
@@ -151,8 +187,13 @@ class DecodedPayload:
         return dict(zip(spec.fields, self.values, strict=False))
 
 
+_NESTING = re.compile(r'["\[\]{}]').search
+
+
 def split_fields(body: str) -> list[str]:
     """Split a body on the commas that are not inside brackets, braces or double quotes."""
+    if _NESTING(body) is None:
+        return body.split(",")  # nothing nests: every comma separates
     parts: list[str] = []
     depth = 0
     quoted = False
@@ -221,7 +262,31 @@ def decode_payload(body: str, spec: PayloadSpec) -> DecodedPayload:
 
     A descriptive spec accepts any text (§3.2: descriptive text "is subject to change without prior
     notice"), so only its ASCII-ness is judged, by :func:`parse_message`.
+
+    A body that breaks no rule is decoded by the spec's compiled parser (:class:`_CompiledSpec`, one
+    regular expression and one conversion per field); any other body goes through the rules one by
+    one, which name every departure.
     """
+    if spec.text is not None:
+        return _decoded((body,))
+    if body:
+        values = _compiled(spec).decode(body)
+        if values is not None:
+            return _decoded(values)
+    return _decode_rule_by_rule(body, spec)
+
+
+def _decoded(values: tuple[object, ...]) -> DecodedPayload:
+    """``DecodedPayload(values)`` (no issues) without the frozen ``__init__``'s ``object.__setattr__``."""
+    decoded = _new(DecodedPayload)
+    fields = decoded.__dict__
+    fields["values"] = values
+    fields["issues"] = ()
+    return decoded
+
+
+def _decode_rule_by_rule(body: str, spec: PayloadSpec) -> DecodedPayload:
+    """Every rule of §3.2/§3.2.3 on every field, each departure an issue (the path of faulty bodies)."""
     if spec.is_descriptive:
         return DecodedPayload((body,))
     issues: list[ProtocolIssue] = []
@@ -277,3 +342,122 @@ def decode_payload(body: str, spec: PayloadSpec) -> DecodedPayload:
                 )
             )
     return DecodedPayload(tuple(values), tuple(issues))
+
+
+# ------------------------------------------------------------------------------------------------------
+# Compiled payload parsers: one per PayloadSpec, built on first use
+# ------------------------------------------------------------------------------------------------------
+
+_DIGITS = "[0-9]{1,300}"  # ASCII digits; at most 300, so no float overflows and no int hits the digit limit
+#: The text of a field of each type that breaks no rule (§3.2, §3.2.3: no blanks, nothing empty);
+#: anything else, even valid text such as an exponent form, is left to the rule-by-rule path.
+_CLEAN_TOKEN: dict[FieldType, str] = {
+    FieldType.INT: f"[+-]?{_DIGITS}",
+    FieldType.TIMESTAMP: rf"\+?{_DIGITS}",  # non-negative (§3.2.3 example)
+    # "up to nine decimal places" (§3.2), plain decimal form only
+    FieldType.FLOAT: rf"[+-]?(?:{_DIGITS}(?:\.[0-9]{{0,9}})?|\.[0-9]{{1,9}})",
+    FieldType.CONF: rf"(?:\*|[+-]?{_DIGITS})",
+    # printable ASCII but blank, comma, quote, brackets and braces (which would nest in split_fields)
+    FieldType.STRING: r"[!#-+\--Z\\^-z|~]*",
+}
+
+
+def _conf(token: str) -> object:
+    return "*" if token == "*" else int(token)
+
+
+_CONVERT: dict[FieldType, Callable[[str], object]] = {
+    FieldType.INT: int,
+    FieldType.TIMESTAMP: int,
+    FieldType.FLOAT: float,
+    FieldType.CONF: _conf,
+    FieldType.STRING: str,
+    FieldType.TEXT: str,
+}
+_INT_VALUED = frozenset({FieldType.INT, FieldType.TIMESTAMP, FieldType.CONF})
+
+
+class _CompiledSpec:
+    """The fast reading of one spec: a body that breaks no rule in, its values out.
+
+    ``decode`` returns None for every body the rule-by-rule path would find something to report in
+    (and for some it would not, e.g. exponent forms): the caller then takes that path. Otherwise the
+    values are those the rules produce: ``int``/``float`` of the same text, the same strings.
+    """
+
+    def __init__(self, spec: PayloadSpec) -> None:
+        self._match: Callable[[str], re.Match[str] | None] | None = None
+        self._group = len(spec.types)
+        self._repeat = spec.repeat
+        self._min_count = spec.min_count
+        self._maxsplit = -1
+        self._converters = tuple(_CONVERT.get(kind, str) for kind in spec.types)
+        self._single = self._converters[0] if len(set(self._converters)) == 1 else None
+        # Table-listed values (codes.yaml ``values``) of the integer fields, by position in the group.
+        self._allowed = tuple(
+            (index, frozenset(allowed))
+            for index, (name, kind) in enumerate(zip(spec.fields, spec.types, strict=True))
+            if kind in _INT_VALUED and (allowed := spec.values.get(name.split("[", 1)[0])) is not None
+        )
+        tokens = [_CLEAN_TOKEN.get(kind) for kind in spec.types]
+        if not spec.repeat and spec.types and spec.types[-1] is FieldType.TEXT:
+            # A trailing text field keeps its commas and its blanks: the rest of the body, whatever it is.
+            tokens[-1] = "(?s:.*)"
+            self._maxsplit = len(spec.types) - 1
+        if not tokens or any(token is None for token in tokens):
+            return  # JSON, or text before the last field: the rule-by-rule path only
+        group = ",".join(str(token) for token in tokens)
+        pattern = f"{group}(?:,{group})*" if spec.repeat else group
+        self._match = re.compile(pattern).fullmatch
+
+    def decode(self, body: str) -> tuple[object, ...] | None:
+        if self._match is None or self._match(body) is None:
+            return None
+        tokens = body.split(",", self._maxsplit)
+        values: tuple[object, ...]
+        if self._single is not None:
+            values = tuple(map(self._single, tokens))
+        elif self._repeat:
+            values = tuple(map(operator.call, cycle(self._converters), tokens))
+        else:
+            values = tuple(map(operator.call, self._converters, tokens))
+        if self._repeat and len(tokens) // self._group < self._min_count:
+            return None  # FIELD_COUNT
+        if self._allowed and not self._all_allowed(values):
+            return None  # VALUE_NOT_ALLOWED
+        return values
+
+    def _all_allowed(self, values: Sequence[object]) -> bool:
+        step = self._group if self._repeat else len(values) + 1
+        return all(value in allowed for index, allowed in self._allowed for value in values[index::step])
+
+
+#: Compiled parsers by the identity of the spec (the entry keeps the spec alive, so an id is never
+#: reused while cached) and by its content (specs rebuilt per message, as ``CodeSpec.payload_spec()``
+#: does, share one parser). Both are bounded. A spec's ``values`` mapping is read when it is compiled:
+#: a PayloadSpec is frozen, and so must its mapping be.
+_BY_ID: dict[int, tuple[PayloadSpec, _CompiledSpec]] = {}
+_BY_CONTENT: dict[object, _CompiledSpec] = {}
+_CACHE_SIZE = 1024
+
+
+def _compiled(spec: PayloadSpec) -> _CompiledSpec:
+    entry = _BY_ID.get(id(spec))
+    if entry is not None and entry[0] is spec:
+        return entry[1]
+    key = (
+        spec.fields,
+        spec.types,
+        spec.repeat,
+        spec.min_count,
+        tuple((name, tuple(allowed)) for name, allowed in spec.values.items()),
+    )
+    compiled = _BY_CONTENT.get(key)
+    if compiled is None:
+        if len(_BY_CONTENT) >= _CACHE_SIZE:
+            _BY_CONTENT.clear()
+        compiled = _BY_CONTENT[key] = _CompiledSpec(spec)
+    if len(_BY_ID) >= _CACHE_SIZE:
+        _BY_ID.clear()
+    _BY_ID[id(spec)] = (spec, compiled)
+    return compiled
