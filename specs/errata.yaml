@@ -787,3 +787,11 @@ errata:
     reading: A SetCheckpoint refused with [1011] in error mode is a checkpoint that will never be reached, and is discarded with [3040][n] right after the [1011] (the emulator does this; a suite case that requires it, CODE-3040 in error mode, is still to be written).
     reason: GetCheckpointDiscarded defines [3040] for every checkpoint that will not be reached, and the vendor client, written against real robots, depends on it to fail WaitIdle at once instead of after its timeout.
     affects: [CODE-3040, CMD-SetCheckpoint, PROTO-ERROR-MODE-CLEARS-QUEUE]
+  - id: ERRATA-R-12
+    topic: Where the [3083][2] sent after a reboot is seen
+    sources:
+      - {where: "3.3.8", says: "After a reboot, the robot motors are not powered, and the message [3083][2] is sent"}
+      - {where: "3.1.2; 3.2.3", says: "a connection reports the robot's state upon connection; most state messages are sent on change or upon connection (ERRATA-X-11: the chg set beyond [3000]/[2007] recorded only)"}
+    reading: No connection exists while the robot boots, so the [3083][2] of §3.3.8 can only be seen on the first connection after the boot (control or monitoring port); SEQ-REBOOT requires it there. Other chg messages on connection stay recorded only (ERRATA-X-11).
+    reason: §3.3.8 states the message is sent; a robot that only answers GetSafetyStopStatus would never tell a client that its motors need the Reset button.
+    affects: [SEQ-REBOOT, CODE-3083, MON-STATE-ON-CONNECT-SET]

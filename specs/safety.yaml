@@ -113,24 +113,35 @@ sequences:
         expect: {messages: [{code: 2178}]}
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
+      - send: "SetJointVel(1)"
+      - send: "MoveJointsRel(4,0,0,0)"
+        notes: "A short, very slow joint move (seconds at 1 %): the P-Stop 2 comes while the robot is moving, so the two configurations differ in what is left of it."
     steps:
       - stimulus: pstop2 1
         expect: {messages: [{code: 3032, payload: ["1"]}]}
-        status: {as: 1}
-        notes: "The robot decelerates to a stop; motors and EOAT stay powered (brakes not applied) but immobilised until the stop is reset."
-      - send: "MoveJointsRel(0,0,0,0)"
+        status: {as: 1, eob: 1}
+        notes: "The robot decelerates to a stop; motors and EOAT stay powered (brakes not applied) but immobilised until the stop is reset. Clear motion (CC › SetPStop2Cfg p. 185, the name of the configuration): the rest of the move is deleted, so nothing is left to run (eob = 1: queue empty, not moving; in Pause motion it is 0)."
+      - send: "MoveJointsRel(4,0,0,0)"
         expect: {messages: [{code: 3032, payload: ["1"]}]}
-        notes: "A motion command while the signal is still active (robot activated) is ignored in Clear-motion mode and [3032][1] is sent again. A zero relative move, so nothing would move if it were queued."
+        status: {eob: 1}
+        notes: "A motion command while the signal is still active (robot activated) is ignored in Clear-motion mode and [3032][1] is sent again: a real move, so a move queued instead of ignored would show (eob = 0)."
+      - send: GetCmdPendingCount
+        expect: {messages: [{code: 2080, payload: ["0"]}]}
+        notes: "Nothing was queued (DR › GetCmdPendingCount: the number of commands in the motion queue)."
       - stimulus: pstop2 0
         expect: {messages: [{code: 3032, payload: ["2"]}]}
       - send: ResumeMotion
         expect:
           any_order: true
           messages: [{code: 2043}, {code: 3032, payload: ["0"]}]
-        notes: "'The robot will then respond with the messages [2043][Motion resumed.] and [3032][0].'"
+        status: {eob: 1}
+        notes: "'The robot will then respond with the messages [2043][Motion resumed.] and [3032][0].' Nothing runs after the reset: the interrupted move was cleared and the later one ignored."
     recovery:
       - stimulus: pstop2 0
       - send: ResumeMotion
+      - send: ClearMotion
+      - send: ResumeMotion
+      - send: "SetJointVel(25)"
 
   - id: SEQ-PSTOP2-PAUSE
     section: "3.3.2"
@@ -146,19 +157,27 @@ sequences:
         expect: {messages: [{code: 2178}]}
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
+      - send: "SetJointVel(1)"
+      - send: "MoveJointsRel(4,0,0,0)"
+        notes: "A short, very slow joint move (seconds at 1 %): the P-Stop 2 comes while the robot is moving."
     steps:
       - stimulus: pstop2 1
         expect: {messages: [{code: 3032, payload: ["1"]}]}
-        status: {as: 1}
-      - send: "MoveJointsRel(0,0,0,0)"
-        notes: "In Pause-motion mode commands continue to be accepted (queued) during the stop: no refusal and no repeated [3032][1] (the manual states no message for this step). A zero relative move, so nothing moves when it runs."
+        status: {as: 1, eob: 0}
+        notes: "Pause motion: the robot stops but keeps the rest of the move (eob = 0: not at the end of the block; in Clear motion it is 1)."
+      - send: "MoveJointsRel(-4,0,0,0)"
+        notes: "In Pause-motion mode commands continue to be accepted (queued) during the stop: no refusal and no repeated [3032][1] (the manual states no message for this step). It takes the robot back where the sequence started."
+      - send: "SetCheckpoint(32)"
+        notes: "Queued behind the move: reached only once the interrupted move and the queued one have both run."
       - stimulus: pstop2 0
         expect: {messages: [{code: 3032, payload: ["2"]}]}
       - send: ResumeMotion
         expect:
           any_order: true
           messages: [{code: 2043}, {code: 3032, payload: ["0"]}]
-        notes: "The trajectory resumes where it stopped; the queued command runs."
+      - expect: {messages: [{code: 3030, payload: ["32"]}]}
+        status: {eob: 1}
+        notes: "'…the trajectory resumes from where it stopped' (§3.3.2, facts 5.3) and the commands queued during the stop run: the checkpoint behind them is reached (MC › SetCheckpoint: [3030][n])."
     recovery:
       - stimulus: pstop2 0
       - send: ResumeMotion
@@ -242,16 +261,18 @@ sequences:
     title: Enabling device released and pressed again in manual mode
     needs: [stimulus:operation-mode, stimulus:enabling-device, stimulus:reset]
     setup:
+      - stimulus: enabling-device 0
+        notes: "Released while the key is on Automatic, where §3.3.4 gives it no role (no message expected): the key switch below then finds it released."
       - stimulus: operation-mode manual
         expect:
           any_order: true
-          messages: [{code: 3080, payload: ["2"]}, {code: 3081, payload: ["1"], optional: true}]
-        notes: "§3.3.5: turning the key stops the robot and removes motor power ([3080][2] for Manual). In manual mode a released enabling device is reported [3081][1] (§3.3.4); when it is first sent is not stated."
+          messages: [{code: 3080, payload: ["2"]}, {code: 3081, payload: ["1"]}]
+        notes: "§3.3.5: turning the key stops the robot and removes motor power ([3080][2] for Manual). §3.3.4: 'Whenever the enabling device is not pressed halfway, the safety signal [3081][1] is sent' — it is released as the robot enters manual mode."
       - stimulus: reset
         expect: {messages: [{code: 3080, payload: ["0"]}]}
       - stimulus: enabling-device 1
-        expect: {messages: [{code: 3081, payload: ["2"], optional: true}]}
-        notes: "§3.3.5: in manual mode the enabling device must be pressed half-way before activation."
+        expect: {messages: [{code: 3081, payload: ["2"]}]}
+        notes: "§3.3.5: in manual mode the enabling device must be pressed half-way before activation; §3.3.4: pressed half-way again, [3081][2] (ResumeMotion is then allowed)."
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
       - send: ResumeMotion
@@ -327,21 +348,23 @@ sequences:
     setup:
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
+      - stimulus: enabling-device 0
+        notes: "Released while the key is on Automatic (no role there, §3.3.4): the key switch below finds it released."
     steps:
       - stimulus: operation-mode manual
         expect:
           any_order: true
           messages:
             - {code: 3080, payload: ["2"]}
-            - {code: 3081, payload: ["1"], optional: true}
+            - {code: 3081, payload: ["1"]}
             - {code: 2044, optional: true}
             - {code: 2004, optional: true}
         status: {as: 0}
-        notes: "Automatic or Manual gives [3080][2]; motor power is removed. [3081][1] (enabling device not pressed in manual mode, §3.3.4) and [2044]/[2004] are recorded only."
+        notes: "Automatic or Manual gives [3080][2]; motor power is removed. §3.3.4: 'Whenever the enabling device is not pressed halfway, the safety signal [3081][1] is sent' (it is released). [2044]/[2004] are recorded only."
       - stimulus: reset
         expect: {messages: [{code: 3080, payload: ["0"]}]}
       - stimulus: enabling-device 1
-        expect: {messages: [{code: 3081, payload: ["2"], optional: true}]}
+        expect: {messages: [{code: 3081, payload: ["2"]}]}
         notes: "'in addition to pressing the Reset button, the enabling device must be pressed halfway (or released and pressed halfway again)'."
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
@@ -379,7 +402,8 @@ sequences:
     steps:
       - stimulus: drop-connection
         expect: {messages: [{code: 3086, payload: ["1"], port: monitoring}]}
-        notes: "The robot supervises the TCP connection: a drop while moving stops the motion at once and raises [3086][1] (§3.3.6 prints [3081][1], ERRATA-I-1). Detection takes from a few ms to several seconds. The control client is gone, so the message is observed on the monitoring port. Without a stimulus port the suite can cause the same drop by closing its control socket."
+        motion: stopped
+        notes: "'…it will immediately stop the motion' (motion: stopped: the [2026] joint positions no longer change). The robot supervises the TCP connection: a drop while moving stops the motion at once and raises [3086][1] (§3.3.6 prints [3081][1], ERRATA-I-1). Detection takes from a few ms to several seconds. The control client is gone, so the message is observed on the monitoring port. Without a stimulus port the suite can cause the same drop by closing its control socket."
       - send: GetStatusRobot
         expect:
           any_order: true
@@ -410,7 +434,8 @@ sequences:
         expect: {messages: [{code: 2177, payload: ["1"]}]}
         notes: "RC › ConnectionWatchdog (p. 194): [2177][1] when armed for the first time."
       - expect: {messages: [{code: 3086, payload: ["1"], port: monitoring}]}
-        notes: "No ConnectionWatchdog is sent any more (nothing else refreshes it): when 0.5 s pass without a refresh (no ConnectionWatchdog received before the timeout) the robot drops the TCP connection (the suite observes the close) and raises [3086][1] whether or not it is moving (§3.3.6; ERRATA-I-1)."
+        connection: closed
+        notes: "No ConnectionWatchdog is sent any more (nothing else refreshes it): when 0.5 s pass without a refresh (no ConnectionWatchdog received before the timeout) 'the robot will drop the TCP connection' (connection: closed, the suite waits for the close) and raises [3086][1] whether or not it is moving (§3.3.6; ERRATA-I-1)."
       - send: GetStatusRobot
         expect:
           any_order: true
@@ -464,17 +489,18 @@ sequences:
     section: "3.3.8"
     title: Robot reboot, motors powered by the Reset button
     needs: [stimulus:reboot, stimulus:reset]
-    errata: [ERRATA-X-11]
+    errata: [ERRATA-X-11, ERRATA-R-12]
     setup:
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
     steps:
       - stimulus: reboot
-        notes: "Every connection is closed by the reboot; the suite reconnects once the robot has booted (RebootRobot, RC p. 201, is the command that does the same on a deactivated robot)."
+        expect: {messages: [{code: 3083, payload: ["2"]}]}
+        notes: "Every connection is closed by the reboot; the suite reconnects once the robot has booted (RebootRobot, RC p. 201, is the command that does the same on a deactivated robot). 'After a reboot … the message [3083][2] is sent': no connection exists while the robot boots, so it is required on the first connection after it (ERRATA-R-12)."
       - send: "GetSafetyStopStatus(3083)"
         expect: {messages: [{code: 3083, payload: ["2"]}]}
         status: {as: 0}
-        notes: "'After a reboot, the robot motors are not powered, and the message [3083][2] is sent.' No connection exists while the robot boots; the suite reconnects (sending reopens the control connection) and asks for the stop state. Whether the state messages sent on a new connection include [3083] is ERRATA-X-11 (recorded only)."
+        notes: "The stop state read back (RT › GetSafetyStopStatus p. 287): still 2 until the Reset button; sending reopens the control connection."
       - stimulus: reset
         expect: {messages: [{code: 3083, payload: ["0"]}]}
         notes: "'Once the Reset button is pressed, the message [3083][0] is sent, and the robot motors are powered.'"
@@ -573,15 +599,16 @@ sequences:
         expect: {messages: [{code: 3087, payload: ["2"]}]}
         notes: "Once the error source is resolved, [3087][2] is sent."
       - stimulus: reset
-        expect: {messages: [{code: 3087, payload: ["0"], optional: true}]}
-        notes: "'Afterward, following a reset, the message [3087][0] is sent.' Which reset (the Reset button or ResumeMotion, CY Table 21) is ERRATA-I-42: either clears it, so [3087][0] is recorded here or after the ResumeMotion below."
+        notes: "'Afterward, following a reset, the message [3087][0] is sent.' Which reset (the Reset button or ResumeMotion, CY Table 21) is ERRATA-I-42: either clears it, so [3087][0] is required after this step or after the ResumeMotion below (step 6)."
       - send: ActivateRobot
         expect: {messages: [{code: 2000}]}
         status: {as: 1}
       - send: ResumeMotion
-        expect:
-          any_order: true
-          messages: [{code: 2043}, {code: 3087, payload: ["0"], optional: true}]
+        expect: {messages: [{code: 2043}]}
+      - expect:
+          since_step: 3
+          messages: [{code: 3087, payload: ["0"]}]
+        notes: "'…following a reset, the message [3087][0] is sent': required once, after the Reset button (step 3) or after ResumeMotion (step 5), whichever reset clears it (ERRATA-I-42)."
       - send: "GetSafetyStopStatus(3087)"
         expect: {messages: [{code: 3087, payload: ["0"]}]}
         notes: "Whichever reset cleared it, the minor error is now reset (RT › GetSafetyStopStatus p. 287)."

@@ -52,7 +52,12 @@ from conformance.checks._replies import (
     variant_handled,
 )
 from conformance.checks._requirements import PROTOCOL_RULES, Rule, soften_open
-from conformance.checks._sequences import ExpectedMessage, sequence_step_conformance
+from conformance.checks._sequences import (
+    ExpectedMessage,
+    sequence_connection_closed,
+    sequence_motion_stopped,
+    sequence_step_conformance,
+)
 from conformance.checks._settings import setting_value_conforms
 from conformance.checks._status import (
     STATUS_FIELDS,
@@ -111,6 +116,8 @@ __all__ = [
     "second_control_connection_refused",
     "select_checks",
     "sent_on_documented_port",
+    "sequence_connection_closed",
+    "sequence_motion_stopped",
     "sequence_step_conformance",
     "setting_value_conforms",
     "soften_open",

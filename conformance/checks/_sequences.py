@@ -129,3 +129,72 @@ def _find(
         if index not in used and _matches(item, observed[index], code):
             return index
     return None
+
+
+@check
+def sequence_connection_closed(
+    closed: bool,
+    waited_s: float,
+    requirement: str,
+    section: str,
+    step: str,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """The robot closes the control connection where the sequence says it does.
+
+    §3.3.6: "If the connection watchdog is enabled and the robot does not receive a ConnectionWatchdog
+    message before the established timeout, the robot will drop the TCP connection".
+    """
+    if closed:
+        return []
+    return [
+        Deviation(
+            requirement,
+            section,
+            f"{step}: the robot closes the control connection",
+            f"the connection was still open {waited_s:g} s after the step's messages",
+            f"{step}: the control connection was not closed",
+            transcript,
+        )
+    ]
+
+
+#: Two joint positions closer than this (degrees) are the same posture (the [2026] values' rounding).
+STANDSTILL_TOLERANCE_DEG = 1e-3
+
+
+@check
+def sequence_motion_stopped(
+    samples: Sequence[Sequence[float]],
+    requirement: str,
+    section: str,
+    step: str,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """The robot stands still once the step's messages are there: its joint positions no longer change.
+
+    §3.3.6: "If the robot detects that the TCP connection has dropped while it is moving, it will
+    immediately stop the motion". ``samples`` are joint positions of successive [2026] messages taken
+    after the step's messages; fewer than two cannot be judged (a note).
+    """
+    if len(samples) < 2:
+        return [
+            Note(
+                requirement, section, "fewer than two [2026] after the step", f"{step}: standstill not judged"
+            )
+        ]
+    first = samples[0]
+    for later in samples[1:]:
+        moved = max((abs(a - b) for a, b in zip(first, later, strict=False)), default=0.0)
+        if moved > STANDSTILL_TOLERANCE_DEG:
+            return [
+                Deviation(
+                    requirement,
+                    section,
+                    f"{step}: the robot stops at once (joint positions of [2026] unchanged)",
+                    f"joints moved by {moved:.3f} deg between {list(first)} and {list(later)}",
+                    f"{step}: the robot was still moving",
+                    transcript,
+                )
+            ]
+    return []

@@ -1306,7 +1306,9 @@ class Robot(RobotCore):
         if mode == self.operation_mode:
             return
         self.operation_mode = mode
-        self.set_safety_state(3080, 1 if mode == 0 else 2)
+        # Every change of the key position is a stop of its own, announced even when the previous one
+        # was not reset yet (Manual → Automatic without the Reset button in between).
+        self.set_safety_state(3080, 1 if mode == 0 else 2, repeat=True)
         if self.activated:
             self.stop_and_clear()
             self.emit(2044, self.text_for(2044), control=True, monitoring=True)

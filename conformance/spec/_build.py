@@ -203,6 +203,7 @@ def _build_expectation(data: Any) -> Expectation | None:
         messages=tuple(_build_message(item) for item in data["messages"]),
         any_order=bool(data.get("any_order", False)),
         notes=data.get("notes"),
+        since_step=int(data["since_step"]) if data.get("since_step") is not None else None,
     )
 
 
@@ -217,6 +218,8 @@ def _build_step(data: Mapping[str, Any]) -> Step:
             for item in data.get("refused") or ()
         ),
         notes=data.get("notes"),
+        connection=data.get("connection"),
+        motion=data.get("motion"),
     )
 
 

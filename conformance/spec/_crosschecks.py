@@ -487,6 +487,34 @@ def _needs_declared(parts: SpecParts) -> Iterator[Problem]:
                 )
 
 
+@_rule("since-step-earlier")
+def _since_step_earlier(parts: SpecParts) -> Iterator[Problem]:
+    # A window that opens at a later step (or outside ``steps``) would judge messages the step cannot
+    # have caused; set-up and recovery steps are never verdicts, so they have no window to widen.
+    for sequence in parts.sequences:
+        for part in ("setup", "steps", "recovery"):
+            for index, step in enumerate(getattr(sequence, part)):
+                since = step.expect.since_step if step.expect is not None else None
+                if since is None:
+                    continue
+                if part != "steps" or since > index + 1:
+                    yield Problem(
+                        SAFETY,
+                        sequence.id,
+                        "since-step-earlier",
+                        f"{part}[{index}] since_step {since}: must name this or an earlier step of steps",
+                    )
+        for part in ("setup", "recovery"):
+            for index, step in enumerate(getattr(sequence, part)):
+                if step.connection is not None or step.motion is not None:
+                    yield Problem(
+                        SAFETY,
+                        sequence.id,
+                        "since-step-earlier",
+                        f"{part}[{index}]: connection/motion are judged in steps only",
+                    )
+
+
 @_rule("sequence-payload-fits")
 def _sequence_payload_fits(parts: SpecParts) -> Iterator[Problem]:
     # One reading everywhere (ERRATA-I-24): a sequence that requires a value its code's payload refuses

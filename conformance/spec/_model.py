@@ -279,6 +279,7 @@ class Expectation:
     messages: tuple[ExpectedMessage, ...]
     any_order: bool = False
     notes: str | None = None
+    since_step: int | None = None  # the window opens at this earlier step of ``steps`` (1-based)
 
 
 @dataclass(frozen=True)
@@ -300,6 +301,8 @@ class Step:
     status: Mapping[str, int] = field(default_factory=lambda: MappingProxyType({}))  # [2007] fields after
     refused: tuple[Refusal, ...] = ()
     notes: str | None = None
+    connection: str | None = None  # "closed": the robot closes the control connection (§3.3.6)
+    motion: str | None = None  # "stopped": the robot stands still once the messages are there (§3.3.6)
 
 
 @dataclass(frozen=True)

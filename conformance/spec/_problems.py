@@ -34,6 +34,7 @@ RULES: Mapping[str, str] = MappingProxyType(
         "stimulus-known": "every stimulus is a command of the stimulus port (docs/contracts.md)",
         "needs-declared": "a sequence that uses a stimulus lists it in needs",
         "sequence-payload-fits": "a payload a safety step expects fits its code's payload in codes.yaml",
+        "since-step-earlier": "since_step names this or an earlier step; connection and motion only in steps",
     }
 )
 

@@ -134,7 +134,34 @@ def _case(
 
 
 # ---------------------------------------------------------------------------------- §3.1.5 defaults
+def _deactivate_by_command(driver: Driver) -> str:
+    driver.deactivate()
+    return "after DeactivateRobot and ActivateRobot (its default)"
+
+
+def _deactivate_by_estop(driver: Driver) -> str:
+    """§3.1.5: motion settings "are also initialized every time the robot is deactivated (e.g., after an
+    emergency stop)"; §3.3.3: the E-Stop deactivates the robot; released, then Reset, it can be activated."""
+    mark = driver.control.mark()
+    stimulate(driver, "estop 1")
+    try:
+        driver.wait_for({2004}, since=mark, timeout=EVENT_WAIT_S)
+    except DeadlineExceeded:
+        pass  # the [2004] is judged by SEQ-ESTOP; the state is what matters here
+    stimulate(driver, "estop 0")
+    stimulate(driver, "reset")
+    return "after an E-Stop, the Reset button and ActivateRobot (its default)"
+
+
 def defaults_on_deactivation(ctx: CaseContext) -> None:
+    _defaults_after(ctx, _deactivate_by_command)
+
+
+def defaults_after_estop(ctx: CaseContext) -> None:
+    _defaults_after(ctx, _deactivate_by_estop)
+
+
+def _defaults_after(ctx: CaseContext, deactivate: Callable[[Driver], str]) -> None:
     driver = Driver(ctx)
     specs = driver.specs
     requirement, section = rule(specs, "PROTO-DEFAULTS-DEACTIVATION")
@@ -144,7 +171,7 @@ def defaults_on_deactivation(ctx: CaseContext) -> None:
     try:
         for command, args in changed:
             driver.exchange(f"{command.name}({','.join(args)})")
-        driver.deactivate()
+        when = deactivate(driver)
         driver.activate()
         for command, _ in changed:
             default = _default(specs, command)
@@ -157,7 +184,7 @@ def defaults_on_deactivation(ctx: CaseContext) -> None:
                 command.readback or command.name,
                 default,
                 driver.read_setting(command),
-                "after DeactivateRobot and ActivateRobot (its default)",
+                when,
             )
     finally:
         driver.known_state(activated=True)
@@ -576,6 +603,15 @@ def behaviour_cases(specs: SpecSet) -> list[Case]:
             ["ERRATA-I-21", "CMD-SetJointVel", "CMD-SetCartLinVel", "CMD-SetBlending", "CMD-SetTrf"],
             # The settings are motion commands (queued): the motion guard would refuse them.
             needs=["deactivation", "motion"],
+        ),
+        _case(
+            specs,
+            "PROTO-DEFAULTS-DEACTIVATION/estop",
+            "Motion settings return to their defaults after an E-Stop (§3.1.5)",
+            defaults_after_estop,
+            ["PROTO-DEFAULTS-DEACTIVATION", "CMD-SetJointVel", "CMD-SetTrf"],
+            markers=["command", "safety"],
+            needs=["deactivation", "motion", "stimulus", "stimulus:estop", "stimulus:reset"],
         ),
         _case(
             specs,

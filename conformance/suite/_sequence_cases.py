@@ -17,8 +17,11 @@ from typing import TYPE_CHECKING, NoReturn
 from conformance.checks import (
     Deviation,
     messages_of,
+    sequence_connection_closed,
+    sequence_motion_stopped,
     sequence_step_conformance,
     status_after_command,
+    values_of,
 )
 from conformance.engine import WAIT_SECONDS, SuiteError, Wait
 from conformance.suite._cases import make_case
@@ -39,6 +42,11 @@ if TYPE_CHECKING:
 #: How long a step may take to produce its messages (a reboot or a connection-drop detection is slow).
 STEP_WAIT_S = WAIT_SECONDS[Wait.STEP]
 #: Stimuli that assert a condition ("estop 1") and the command that releases it.
+#: How long the robot may take to close a connection the sequence says it closes (§3.3.6).
+CLOSE_WAIT_S = WAIT_SECONDS[Wait.EVENT]
+#: Before judging a standstill: time for a real robot to decelerate, then the gap between the samples.
+STANDSTILL_SETTLE_S = 0.3
+STANDSTILL_GAP_S = 0.2
 RELEASES = {
     "estop": "estop 0",
     "pstop1": "pstop1 0",
@@ -144,6 +152,8 @@ def _run_step(
     judged: bool,
     previous: Marks | None = None,
     deferred: list[_DeferredOptional] | None = None,
+    history: Sequence[Marks] = (),
+    recovering: bool = False,
 ) -> Marks:
     """Run one step; returns where it started. A step that only waits continues the previous window:
     what it waits for may already have come while the previous step's messages were awaited.
@@ -158,6 +168,10 @@ def _run_step(
         # once the barrier is answered every earlier command has been received.
         _barrier(driver)
     start = previous if previous is not None and not step.stimulus and not step.send else observer.marks()
+    since = step.expect.since_step if step.expect is not None else None
+    # A window that opens at an earlier step (lint since-step-earlier): the manual places the message
+    # after one of several steps (§3.3.11 "following a reset", ERRATA-I-42).
+    window = history[since - 1] if judged and since is not None and since <= len(history) else start
     if not judged and _setup_by_state(driver, step):
         return start
     if step.stimulus:
@@ -174,7 +188,7 @@ def _run_step(
         ports = {m.port for m in expectation.messages}
         port = ports.pop() if len(ports) == 1 else None
         while True:
-            messages = observer.observed(start, port)
+            messages = observer.observed(window, port)
             if _complete(step, messages) or time.monotonic() >= deadline:
                 break
             if sent_on is not None and sent_on.closed:
@@ -185,7 +199,7 @@ def _run_step(
             observer.wait_event(min(0.5, max(0.01, deadline - time.monotonic())))
         if step.send and any(m.optional for m in expectation.messages):
             _barrier(driver)
-        messages = observer.observed(start, port)
+        messages = observer.observed(window, port)
         expected = expectation.messages
         if judged and step.stimulus and deferred is not None and any(m.optional for m in expected):
             deferred.append(_DeferredOptional(tuple(m for m in expected if m.optional), label, start, port))
@@ -200,10 +214,17 @@ def _run_step(
                 sequence.section,
                 label,
             )
-        elif not _complete(step, messages):
+        elif not recovering and not _complete(step, messages):
+            # Recovery steps are never verdicts: an incomplete one only means the next step starts early.
             _setup_step_failed(driver, sequence, label, expectation.messages, messages)
     if not judged:
         return start
+    if step.connection == "closed":
+        _judge_closed(driver, sequence, label, start)
+    if step.motion == "stopped":
+        driver.judge(
+            sequence_motion_stopped, _joint_samples(driver, observer), sequence.id, sequence.section, label
+        )
     if step.status:
         driver.judge(
             status_after_command,
@@ -228,6 +249,39 @@ def _run_step(
                 )
             )
     return start
+
+
+def _judge_closed(driver: Driver, sequence: SequenceSpec, label: str, start: Marks) -> None:
+    """§3.3.6 "the robot will drop the TCP connection": the connection the step started on is closed."""
+    channel = start[0]
+    waited = driver.wait_s(CLOSE_WAIT_S)
+    closed = channel is None or channel.closed or channel.closed_by_peer(timeout=waited)
+    driver.judge(sequence_connection_closed, closed, waited, sequence.id, sequence.section, label)
+
+
+def _joint_samples(driver: Driver, observer: _Observer) -> list[list[float]]:
+    """Joint positions of two [2026] (Table 3, periodic) a while apart, after the step's messages.
+
+    The first is taken once a real robot has had the time to decelerate (STANDSTILL_SETTLE_S); a robot
+    still moving then has not stopped "immediately" (§3.3.6).
+    """
+    samples: list[list[float]] = []
+    monitor = observer.monitor
+    if monitor is None or monitor.closed:
+        return samples
+    for pause in (STANDSTILL_SETTLE_S, STANDSTILL_GAP_S):
+        time.sleep(pause)
+        try:
+            received = monitor.wait_for({2026}, timeout=driver.wait_s(REPLY_WAIT_S), since=monitor.mark())
+        except (DeadlineExceeded, LinkError):
+            return samples
+        if received.message is None:
+            return samples
+        try:
+            samples.append([float(value) for value in values_of(received.message)])
+        except ValueError:
+            return samples
+    return samples
 
 
 #: Set-up steps whose goal is a state: they are judged by the state they leave, as the driver's own
@@ -351,14 +405,18 @@ def sequence_case(specs: SpecSet, sequence: SequenceSpec) -> Case:
         asserted: list[str] = []
         try:
             for index, step in enumerate(sequence.setup, start=1):
+                if step.stimulus:
+                    asserted.append(step.stimulus)  # released afterwards even if the set-up stops here
                 _run_step(driver, observer, sequence, step, f"setup {_describe(step, index)}", judged=False)
             marks: Marks | None = None
             deferred: list[_DeferredOptional] = []
+            history: list[Marks] = []
             for index, step in enumerate(sequence.steps, start=1):
                 if step.stimulus:
                     asserted.append(step.stimulus)
                 label = _describe(step, index)
-                marks = _run_step(driver, observer, sequence, step, label, True, marks, deferred)
+                marks = _run_step(driver, observer, sequence, step, label, True, marks, deferred, history)
+                history.append(marks)
             _judge_deferred(driver, observer, sequence, deferred)
         finally:
             _recover(driver, observer, sequence, asserted)
@@ -382,7 +440,7 @@ def _recover(driver: Driver, observer: _Observer, sequence: SequenceSpec, assert
     """Recovery steps (never verdicts), then release every stimulus still asserted, then a known state."""
     for step in sequence.recovery:
         try:
-            _run_step(driver, observer, sequence, step, "recovery", judged=False)
+            _run_step(driver, observer, sequence, step, "recovery", judged=False, recovering=True)
         except (SuiteError, LinkError):
             continue
     releases = [

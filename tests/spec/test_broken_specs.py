@@ -387,6 +387,16 @@ def test_lint_rejects_a_sequence_that_does_not_declare_the_stimulus_it_uses(spec
     specs.assert_rejected("safety.yaml", sequence["id"], "needs-declared")
 
 
+@breaks("since-step-earlier")
+def test_lint_rejects_a_window_that_opens_at_a_later_step(specs: SpecTree) -> None:
+    sequence = specs.first("safety.yaml", "sequences", lambda s: len(s["steps"]) >= 2)
+    step = next(step for step in sequence["steps"] if "expect" in step)
+    expect = step["expect"]
+    step["expect"] = {"messages": expect, "since_step": 99} if isinstance(expect, list) else expect
+    step["expect"]["since_step"] = 99
+    specs.assert_rejected("safety.yaml", sequence["id"], "since-step-earlier")
+
+
 @breaks("robot-model")
 def test_lint_rejects_a_robot_profile_whose_model_differs_from_its_file_name(specs: SpecTree) -> None:
     specs.doc("robots/mcs500.yaml")["model"] = "mcs600"

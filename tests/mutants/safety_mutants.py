@@ -1,0 +1,169 @@
+"""Broken emulators for the safety sequences of §3.3 (specs/safety.yaml) and the §3.1.5 E-Stop defaults."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from conformance.emulator import Robot
+
+
+class MinorErrorResetSilent(Robot):
+    """The minor error is reset without the [3087][0] message (§3.3.11: 'following a reset, the message
+    [3087][0] is sent')."""
+
+    def set_safety_state(self, code: int, value: int, *, repeat: bool = False) -> None:
+        if code == 3087 and value == 0:
+            self.safety[code] = 0
+            return
+        super().set_safety_state(code, value, repeat=repeat)
+
+
+class EnablingDeviceSilent(Robot):
+    """In manual mode the enabling device changes state without [3081][1] / [3081][2] (§3.3.4)."""
+
+    def set_safety_state(self, code: int, value: int, *, repeat: bool = False) -> None:
+        if code == 3081 and value in (1, 2):
+            self.safety[code] = value
+            return
+        super().set_safety_state(code, value, repeat=repeat)
+
+
+class PStop2ClearKeepsQueue(Robot):
+    """A P-Stop 2 configured "Clear motion" keeps the rest of the interrupted move, which runs after
+    ResumeMotion, as in "Pause motion" (§3.3.2); later motion commands are still ignored."""
+
+    _as_configured = True
+
+    def stimulus_pstop2(self, asserted: bool) -> None:
+        self._as_configured = False
+        try:
+            super().stimulus_pstop2(asserted)
+        finally:
+            self._as_configured = True
+
+    def setting_number(self, name: str, index: int = 0) -> float:
+        if name == "SetPStop2Cfg" and not self._as_configured:
+            return 2.0
+        return super().setting_number(name, index)
+
+
+class PStop2PauseClearsQueue(Robot):
+    """A P-Stop 2 configured "Pause motion" deletes the rest of the interrupted move: the trajectory
+    does not resume where it stopped (§3.3.2); later commands are still queued."""
+
+    _as_configured = True
+
+    def stimulus_pstop2(self, asserted: bool) -> None:
+        self._as_configured = False
+        try:
+            super().stimulus_pstop2(asserted)
+        finally:
+            self._as_configured = True
+
+    def setting_number(self, name: str, index: int = 0) -> float:
+        if name == "SetPStop2Cfg" and not self._as_configured:
+            return 3.0
+        return super().setting_number(name, index)
+
+
+class DropWithoutStop(Robot):
+    """A connection drop while moving raises [3086][1] but the move goes on (§3.3.6: 'it will
+    immediately stop the motion')."""
+
+    def connection_dropped_stop(self) -> None:
+        self.set_safety_state(3086, 1)
+        self.publish_status()
+
+
+#: How late the broken watchdog closes the connection: beyond the suite's wait for the close (quick
+#: profile), short enough that the rest of the sequence does not wait for a reconnection in vain.
+LATE_CLOSE_S = 2.5
+
+
+class WatchdogKeepsConnection(Robot):
+    """The connection watchdog expires with [3086][1] but the control connection stays open for
+    seconds (§3.3.6: 'the robot will drop the TCP connection')."""
+
+    def watchdog_expired(self) -> None:
+        self._watchdog = None
+        self.watchdog_timeout = 0.0
+        self.connection_dropped_stop()
+        self.loop.call_later(LATE_CLOSE_S, self.link.close_control)
+
+
+class RebootWithout3083(Robot):
+    """After a reboot the [3083][2] is never sent, only readable through GetSafetyStopStatus (§3.3.8)."""
+
+    def connection_state_messages(self) -> list[tuple[int, str]]:
+        return [(code, body) for code, body in super().connection_state_messages() if code != 3083]
+
+
+class SettingsKeptOnEstop(Robot):
+    """An E-Stop deactivates the robot but keeps the motion settings; DeactivateRobot still resets them
+    (§3.1.5: also initialised 'every time the robot is deactivated (e.g., after an emergency stop)')."""
+
+    _stopping = False
+
+    def power_off_stop(self, code: int) -> None:
+        self._stopping = True
+        try:
+            super().power_off_stop(code)
+        finally:
+            self._stopping = False
+
+    def reset_deactivation_settings(self) -> None:
+        if not self._stopping:
+            super().reset_deactivation_settings()
+
+
+#: (name, emulator config, case patterns, requirements a deviation must be reported on)
+SAFETY_MUTANTS: tuple[tuple[str, dict[str, Any], tuple[str, ...], frozenset[str]], ...] = (
+    (
+        "minor-error-reset-silent",
+        {"robot_class": MinorErrorResetSilent},
+        ("SEQ-MINOR-ERROR",),
+        frozenset({"SEQ-MINOR-ERROR"}),
+    ),
+    (
+        "enabling-device-silent",
+        {"robot_class": EnablingDeviceSilent},
+        ("SEQ-ENABLING-DEVICE",),
+        frozenset({"SEQ-ENABLING-DEVICE"}),
+    ),
+    (
+        "pstop2-clear-keeps-queue",
+        {"robot_class": PStop2ClearKeepsQueue},
+        ("SEQ-PSTOP2-CLEAR",),
+        frozenset({"SEQ-PSTOP2-CLEAR"}),
+    ),
+    (
+        "pstop2-pause-clears-queue",
+        {"robot_class": PStop2PauseClearsQueue},
+        ("SEQ-PSTOP2-PAUSE",),
+        frozenset({"SEQ-PSTOP2-PAUSE"}),
+    ),
+    (
+        "drop-without-stop",
+        {"robot_class": DropWithoutStop},
+        ("SEQ-COMMUNICATION-DROP",),
+        frozenset({"SEQ-COMMUNICATION-DROP"}),
+    ),
+    (
+        "watchdog-keeps-connection",
+        {"robot_class": WatchdogKeepsConnection},
+        ("SEQ-CONNECTION-WATCHDOG",),
+        frozenset({"SEQ-CONNECTION-WATCHDOG"}),
+    ),
+    (
+        "reboot-without-3083",
+        {"robot_class": RebootWithout3083},
+        ("SEQ-REBOOT",),
+        frozenset({"SEQ-REBOOT"}),
+    ),
+    (
+        "settings-kept-on-estop",
+        {"robot_class": SettingsKeptOnEstop},
+        ("PROTO-DEFAULTS-DEACTIVATION/estop",),
+        frozenset({"PROTO-DEFAULTS-DEACTIVATION"}),
+    ),
+)
