@@ -137,6 +137,18 @@ def reply_code_documented(
                 f"{command.name} answered [1011] (in error); §3.3.1 and the command pages disagree (I-16)",
             )
         ]
+    if "replies" in command.open_keys and _success_code(reply.code, codes):
+        # Commands whose pages print no reply of their own (ERRATA-R-1): the generic [2085] is our
+        # reading, so another success response is recorded, never blamed.
+        return [
+            Note(
+                command.id,
+                command.section,
+                str(reply),
+                f"{command.name} answered [{reply.code}]: its page prints no reply (replies open); the "
+                f"reading chosen is {sorted(command.replies or ())}",
+            )
+        ]
     return [
         Deviation(
             command.id,
@@ -148,6 +160,12 @@ def reply_code_documented(
             transcript,
         )
     ]
+
+
+def _success_code(code: int, codes: Mapping[int, CodeSpec]) -> bool:
+    """A response code (2000-2999, §3.2.2) that is no Table 1 error."""
+    spec = codes.get(code)
+    return 2000 <= code <= 2999 and (spec is None or "error" not in spec.tables)
 
 
 @check

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from conformance.emulator import Robot
+from conformance.emulator import Invocation, Robot
 
 
 class MinorErrorResetSilent(Robot):
@@ -116,8 +116,25 @@ class SettingsKeptOnEstop(Robot):
             super().reset_deactivation_settings()
 
 
+class ResetErrorResumes(Robot):
+    """ResetError also resumes motion: pm drops to 0 (§3.3.1: motion commands accumulate and run only
+    after ResumeMotion, so pm stays 1 after the reset; ERRATA-R-5)."""
+
+    def cmd_ResetError(self, inv: Invocation) -> None:
+        was_in_error = self.error
+        super().cmd_ResetError(inv)
+        if was_in_error and not self.error:
+            self.paused = False
+
+
 #: (name, emulator config, case patterns, requirements a deviation must be reported on)
 SAFETY_MUTANTS: tuple[tuple[str, dict[str, Any], tuple[str, ...], frozenset[str]], ...] = (
+    (
+        "reset-error-resumes",
+        {"robot_class": ResetErrorResumes},
+        ("SEQ-ERROR-MODE",),
+        frozenset({"SEQ-ERROR-MODE"}),
+    ),
     (
         "minor-error-reset-silent",
         {"robot_class": MinorErrorResetSilent},
