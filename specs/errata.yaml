@@ -784,7 +784,7 @@ errata:
       - {where: "MC › SetCheckpoint (p. 151); DR › GetCheckpointDiscarded", says: "pending checkpoints are discarded with [3040][n] on errors, safety stops, deactivation and ClearMotion"}
       - {where: "3.3.1", says: "in error mode the robot ignores subsequent commands and answers [1011]"}
       - {where: "mecademicpy 3.0.3 (interop notes)", says: "on [1011] the client does not drop its own pending checkpoints; WaitIdle waits for a [3040][n] of the SetCheckpoint it sent with the move, and times out otherwise"}
-    reading: A SetCheckpoint refused with [1011] in error mode is a checkpoint that will never be reached, and is discarded with [3040][n] right after the [1011] (the emulator does this; a suite case that requires it, CODE-3040 in error mode, is still to be written).
+    reading: A SetCheckpoint refused with [1011] in error mode is a checkpoint that will never be reached, and is discarded with [3040][n] right after the [1011] (the emulator does this; the suite case CODE-3040/refused-checkpoint requires it).
     reason: GetCheckpointDiscarded defines [3040] for every checkpoint that will not be reached, and the vendor client, written against real robots, depends on it to fail WaitIdle at once instead of after its timeout.
     affects: [CODE-3040, CMD-SetCheckpoint, PROTO-ERROR-MODE-CLEARS-QUEUE]
   - id: ERRATA-R-12

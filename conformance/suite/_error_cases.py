@@ -193,6 +193,38 @@ def queue_cleared(driver: Driver) -> None:
         planner.return_home()
 
 
+def refused_checkpoint_discarded(driver: Driver) -> None:
+    """ERRATA-R-11: a SetCheckpoint refused with [1011] in error mode is a checkpoint that will never be
+    reached, so [3040][n] follows the [1011] (DR › GetCheckpointDiscarded; §3.3.1 refuses it)."""
+    code = driver.specs.codes[3040]
+    number = next_checkpoint()
+    enter_error_mode(driver)
+    try:
+        mark = driver.control.mark()
+        exchange = driver.exchange(f"SetCheckpoint({number})")
+        if exchange.code != 1011:
+            return  # not refused (judged by PROTO-ERROR-MODE-REFUSE-1011): nothing discarded to judge
+        try:
+            driver.control.wait_for(
+                lambda r: r.code == 3040 and (r.body or "").strip() == str(number),
+                timeout=driver.wait_s(EVENT_WAIT_S),
+                since=mark,
+            )
+        except DeadlineExceeded:
+            driver.report(
+                Deviation(
+                    code.id,
+                    code.section,
+                    f"[3040][{number}] after SetCheckpoint({number}) was refused with [1011] (ERRATA-R-11)",
+                    "no [3040]",
+                    "a checkpoint refused in error mode, which will never be reached, was not discarded",
+                    exchange.transcript,
+                )
+            )
+    finally:
+        leave_error_mode(driver)
+
+
 def reset_and_resume(driver: Driver) -> None:
     reset, reset_section = rule(driver.specs, "PROTO-ERROR-MODE-RESET")
     resume, resume_section = rule(driver.specs, "PROTO-ERROR-MODE-RESUME-NEEDED")
@@ -287,6 +319,14 @@ def error_cases(specs: SpecSet) -> list[Case]:
             queue_cleared,
             [*fault, "motion"],
             ["CODE-3040"],
+        ),
+        _error_case(
+            specs,
+            "CODE-3040/refused-checkpoint",
+            "A SetCheckpoint refused with [1011] in error mode is discarded with [3040][n]",
+            refused_checkpoint_discarded,
+            [*fault, "motion"],
+            ["CODE-3040", "CMD-SetCheckpoint", "ERRATA-R-11"],
         ),
         _error_case(
             specs,

@@ -127,8 +127,21 @@ class ResetErrorResumes(Robot):
             self.paused = False
 
 
+class RefusedCheckpointNotDiscarded(Robot):
+    """A SetCheckpoint refused with [1011] in error mode gets no [3040][n] (ERRATA-R-11)."""
+
+    def discard_refused_checkpoint(self, args: tuple[str, ...]) -> None:
+        return
+
+
 #: (name, emulator config, case patterns, requirements a deviation must be reported on)
 SAFETY_MUTANTS: tuple[tuple[str, dict[str, Any], tuple[str, ...], frozenset[str]], ...] = (
+    (
+        "refused-checkpoint-not-discarded",
+        {"robot_class": RefusedCheckpointNotDiscarded},
+        ("CODE-3040/refused-checkpoint",),
+        frozenset({"CODE-3040"}),
+    ),
     (
         "reset-error-resumes",
         {"robot_class": ResetErrorResumes},
