@@ -103,8 +103,8 @@ rules:
   - id: PROTO-CONTROL-UPGRADE-REFUSED
     section: "3.2.1"
     title: Connections refused during a firmware upgrade
-    text: While a firmware upgrade is in progress the robot refuses connections with [3002]. Not reproducible by the suite.
-    kind: open
+    text: "While a firmware upgrade is in progress the robot refuses control connections with [3002] (Table 1: 'A firmware upgrade is in progress (connection refused).') and closes them. Reproduced through the stimulus port (firmware-upgrade 1); a real robot is never upgraded by the suite."
+    kind: must
   - id: PROTO-MONITOR-MULTIPLE
     section: "3.1.2"
     title: Several monitoring connections

@@ -1385,6 +1385,28 @@ class Robot(RobotCore):
         elif exceeded and severity == 4:
             self.enter_error_mode(3029, self.text_for(3029))
 
+    def stimulus_drive_overload(self, overloaded: bool) -> None:
+        """Table 3 [3048][flags]: one flag per drive, drive 1 first, 1 when near or in overload; a state
+        message (chg) of the monitoring port. The stimulus overloads drive 1."""
+        if overloaded == self.drive_overload:
+            return
+        self.drive_overload = overloaded
+        flags = [int(overloaded)] + [0] * (len(self.motion.joints) - 1)
+        self.emit(3048, ",".join(str(flag) for flag in flags), control=False, monitoring=True)
+
+    def stimulus_hard_deceleration(self) -> None:
+        """Table 3 [2226][t,hardDecel,linDistance,angDistance]: a hard deceleration starts (1) and, once
+        the robot has stopped, finishes (0) with the distances covered meanwhile (0 for a robot at rest;
+        the units are not stated)."""
+        self.emit(2226, f"{self.timestamp_us()},1,0.000000,0.000000", control=False, monitoring=True)
+        self.stop_and_clear()
+        self.update_motion_flags()
+        self.emit(2226, f"{self.timestamp_us()},0,0.000000,0.000000", control=False, monitoring=True)
+
+    def stimulus_firmware_upgrade(self, upgrading: bool) -> None:
+        """Table 1 [3002]: while a firmware upgrade is in progress new control connections are refused."""
+        self.firmware_upgrading = upgrading
+
     def stimulus_drop_connection(self) -> None:
         """The robot sees the control connection drop (§3.3.6)."""
         self.link.close_control()

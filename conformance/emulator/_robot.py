@@ -315,6 +315,8 @@ class RobotCore:
         self.operation_mode = 1  # 0 locked, 1 automatic, 2 manual (RT › GetOperationMode)
         self.enabling_device_pressed = False
         self.torque_limit_exceeded = False
+        self.drive_overload = False  # Table 3 [3048]: drive 1 near or in overload (stimulus)
+        self.firmware_upgrading = False  # Table 1 [3002]: new control connections refused (stimulus)
         self.minor_error_active = False
         self.last_checkpoint = 0
         self.last_discarded_checkpoint = 0

@@ -254,12 +254,14 @@ class Emulator:
         return self.robot.format_message(3000, self.robot.banner_text())
 
     def admit_control_connection(self, connection: ControlConnection) -> bool:
-        """§3.1.1: "Only one control connection is allowed at a time"."""
-        return self.control is None
+        """§3.1.1: "Only one control connection is allowed at a time"; none during a firmware upgrade."""
+        return self.control is None and not self.robot.firmware_upgrading
 
     def refuse_control_connection(self, connection: ControlConnection) -> None:
-        """Table 1 [3001]: "The robot disconnects from the user immediately after sending this message"."""
-        connection.write(self.robot.format_message(3001, self.robot.text_for(3001)))
+        """Table 1 [3001]: "The robot disconnects from the user immediately after sending this message";
+        [3002] "A firmware upgrade is in progress (connection refused)" while one is."""
+        code = 3002 if self.robot.firmware_upgrading else 3001
+        connection.write(self.robot.format_message(code, self.robot.text_for(code)))
         connection.close()
 
     def control_opened(self, connection: ControlConnection) -> None:

@@ -22,6 +22,8 @@ SWITCHES = {
     "enabling-device": "stimulus_enabling_device",
     "minor-error": "stimulus_minor_error",
     "torque-limit": "stimulus_torque_limit",
+    "drive-overload": "stimulus_drive_overload",
+    "firmware-upgrade": "stimulus_firmware_upgrade",
 }
 #: Stimuli without an argument, and the robot method each calls.
 ACTIONS = {
@@ -31,6 +33,7 @@ ACTIONS = {
     "redundancy-fault": "stimulus_redundancy_fault",
     "standstill-fault": "stimulus_standstill_fault",
     "drop-connection": "stimulus_drop_connection",
+    "hard-deceleration": "stimulus_hard_deceleration",
 }
 #: Table 1 faults the stimulus port can raise (docs/contracts.md "fault CODE").
 FAULT_CODES = frozenset(

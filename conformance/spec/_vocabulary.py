@@ -55,6 +55,9 @@ STIMULUS_COMMANDS = (
     "fault",
     "torque-limit",
     "drop-connection",
+    "drive-overload",
+    "hard-deceleration",
+    "firmware-upgrade",
     "status",
 )
 

@@ -21,6 +21,7 @@ from conformance.suite._monitoring_cases import monitoring_cases
 from conformance.suite._motion_cases import motion_cases
 from conformance.suite._open_cases import open_cases
 from conformance.suite._sequence_cases import sequence_cases
+from conformance.suite._stimulus_cases import stimulus_cases
 
 if TYPE_CHECKING:
     from conformance.engine import Case
@@ -37,6 +38,7 @@ def collect_cases(specs: SpecSet) -> list[Case]:
         *error_cases(specs),
         *behaviour_cases(specs),
         *fault_cases(specs),
+        *stimulus_cases(specs),
         *sequence_cases(specs),
         *open_cases(specs),
         all_messages_case(specs),

@@ -23,7 +23,7 @@ from conformance.emulator._robot import Value
 from conformance.emulator._server import ControlConnection
 from conformance.protocol import Command
 from mutants.behaviour_mutants import BEHAVIOUR_MUTANTS
-from mutants.safety_mutants import SAFETY_MUTANTS
+from mutants.safety_mutants import SAFETY_MUTANTS, STIMULUS_MUTANTS
 
 
 # ------------------------------------------------------------------------------------------ replies
@@ -458,3 +458,4 @@ MUTANTS: tuple[Mutant, ...] = (
 )
 MUTANTS += tuple(Mutant(*entry) for entry in BEHAVIOUR_MUTANTS)
 MUTANTS += tuple(Mutant(*entry) for entry in SAFETY_MUTANTS)
+MUTANTS += tuple(Mutant(*entry) for entry in STIMULUS_MUTANTS)

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from conformance.emulator import Invocation, Robot
+from conformance.emulator import Emulator, Invocation, Robot
+from conformance.emulator._server import ControlConnection
 
 
 class MinorErrorResetSilent(Robot):
@@ -195,5 +196,57 @@ SAFETY_MUTANTS: tuple[tuple[str, dict[str, Any], tuple[str, ...], frozenset[str]
         {"robot_class": SettingsKeptOnEstop},
         ("PROTO-DEFAULTS-DEACTIVATION/estop",),
         frozenset({"PROTO-DEFAULTS-DEACTIVATION"}),
+    ),
+)
+
+
+# ---------------------------------------------------------------- stimulus-only messages (coverage)
+class ActivatesUnderEstop(Robot):
+    """ActivateRobot succeeds while the E-Stop is pressed (§3.3.3: clear it and press Reset first;
+    RC › ActivateRobot: [1013])."""
+
+    def activation_blocked(self) -> bool:
+        if self.safety[3070] != 0:
+            return False
+        return super().activation_blocked()
+
+    def power_removed(self) -> bool:
+        return False
+
+
+class OverloadOnControlOnly(Robot):
+    """[3048] is sent on the control port instead of the monitoring port (Table 3)."""
+
+    def emit(self, code: int, body: str, *, control: bool = True, monitoring: bool = False) -> None:
+        if code == 3048:
+            control, monitoring = True, False
+        super().emit(code, body, control=control, monitoring=monitoring)
+
+
+class HardDecelerationShort(Robot):
+    """[2226] without its angDistance field (Table 3: t, hardDecel, linDistance, angDistance)."""
+
+    def emit(self, code: int, body: str, *, control: bool = True, monitoring: bool = False) -> None:
+        if code == 2226:
+            body = ",".join(body.split(",")[:3])
+        super().emit(code, body, control=control, monitoring=monitoring)
+
+
+class UpgradeAcceptsConnections(Emulator):
+    """A control connection during a firmware upgrade is accepted with the banner (Table 1: [3002])."""
+
+    def admit_control_connection(self, connection: ControlConnection) -> bool:
+        return self.control is None
+
+
+STIMULUS_MUTANTS: tuple[tuple[str, dict[str, Any], tuple[str, ...], frozenset[str]], ...] = (
+    ("activates-under-estop", {"robot_class": ActivatesUnderEstop}, ("CODE-1013",), frozenset({"CODE-1013"})),
+    ("overload-on-control", {"robot_class": OverloadOnControlOnly}, ("CODE-3048",), frozenset({"CODE-3048"})),
+    ("hard-decel-short", {"robot_class": HardDecelerationShort}, ("CODE-2226",), frozenset({"CODE-2226"})),
+    (
+        "upgrade-accepts-connections",
+        {"emulator_class": UpgradeAcceptsConnections},
+        ("CODE-3002",),
+        frozenset({"PROTO-CONTROL-UPGRADE-REFUSED"}),
     ),
 )
