@@ -125,6 +125,7 @@ class Catalog:
     max_command_length: int = DEFAULT_MAX_COMMAND_LENGTH
     #: Motion-queue capacity (robot profile ``queue.capacity``; CY Table 14 FifoSpace; Table 1 [1000]).
     queue_capacity: int = DEFAULT_QUEUE_CAPACITY
+    program_capacity: int = DEFAULT_QUEUE_CAPACITY  # commands in one offline program (Table 1 [1029])
     periodic_codes: tuple[int, ...] = DEFAULT_PERIODIC_CODES
     product_type: str = "MCS500"
     _folded: dict[str, str] = field(default_factory=dict)
@@ -344,10 +345,10 @@ def _words(text: str) -> list[str]:
     return words
 
 
-def _queue_capacity(robot: object) -> int:
+def _queue_capacity(robot: object, section: str = "queue", key: str = "capacity") -> int:
     data = _attr(robot, "data")
-    queue = data.get("queue") if isinstance(data, Mapping) else None
-    capacity = queue.get("capacity") if isinstance(queue, Mapping) else None
+    queue = data.get(section) if isinstance(data, Mapping) else None
+    capacity = queue.get(key) if isinstance(queue, Mapping) else None
     return int(capacity) if isinstance(capacity, int | float) and capacity > 0 else DEFAULT_QUEUE_CAPACITY
 
 
@@ -363,6 +364,7 @@ def build_catalog(specs: object) -> Catalog:
         if isinstance(product, str) and product:
             catalog.product_type = product
         catalog.queue_capacity = _queue_capacity(robot)
+        catalog.program_capacity = _queue_capacity(robot, "offline_programs", "max_commands")
         monitoring = _attr(robot, "monitoring")
         interval = _attr(monitoring, "interval") if monitoring is not None else None
         if interval is not None:

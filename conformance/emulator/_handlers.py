@@ -91,9 +91,13 @@ class Robot(RobotCore):
             raise CommandRefused(1000)  # Table 1: "Maximum number of queued commands reached."
         self.recovery_limitation(invocation)
         if self.saving_program is not None:
-            self.saved_programs.setdefault(str(self.saving_program), []).append(
-                QueuedCommand(invocation.name, invocation.values, invocation.text)
-            )
+            program = self.saved_programs.setdefault(str(self.saving_program), [])
+            if len(program) >= self.catalog.program_capacity:
+                # Table 1 [1029]: "Offline program full. Maximum program size is 13,000 commands. Saving
+                # stopped." The commands saved so far are kept.
+                self.saving_program = None
+                raise CommandRefused(1029)
+            program.append(QueuedCommand(invocation.name, invocation.values, invocation.text))
         if invocation.name.startswith("Set") and invocation.name != "SetCheckpoint":
             self.store_setting(invocation.name, invocation.values, active=False)
         if invocation.name in ("SetConf", "SetConfTurn"):  # MC pp. 153-154: also disables automatic selection

@@ -10,7 +10,7 @@ the planner's (small, inside the joint envelope, back to where it started).
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
@@ -515,6 +515,35 @@ def saving_errors(ctx: CaseContext) -> None:
         driver.exchange("StopSaving()")
 
 
+def program_full(ctx: CaseContext) -> None:
+    """Table 1 [1029]: "Offline program full. Maximum program size is 13,000 commands. Saving stopped."
+    (robots/<model>.yaml offline_programs.max_commands). Saved while activated: each SetJointVel also
+    runs at once, so the motion queue never fills first; the setting is put back afterwards."""
+    if not ctx.target.is_emulator:
+        ctx.skip("StartSaving would overwrite an offline program on the robot")
+    driver = Driver(ctx)
+    programs = driver.specs.robot.data.get("offline_programs")
+    limit = programs.get("max_commands", 13000) if isinstance(programs, Mapping) else 13000
+    limit = int(limit) if isinstance(limit, int) else 13000
+    driver.known_state(activated=True)
+    setter = driver.specs.commands["SetJointVel"]
+    before = driver.read_setting(setter)
+    try:
+        driver.exchange(f"StartSaving({PROGRAM_NUMBER})")
+        # One write of the whole program (the suite's own barrier after each would cost minutes).
+        driver.control.send_raw(b"SetJointVel(10)\x00" * limit)
+        full = driver.exchange("SetJointVel(10)", timeout=MOTION_WAIT_S)
+        _expect(
+            driver, "CODE-1029", f"command {limit + 1} of a program", full.messages, [ExpectedMessage(1029)]
+        )
+        stop = driver.exchange("StopSaving()")
+        _expect(driver, "CODE-1029", "StopSaving once saving stopped", stop.messages, [ExpectedMessage(1022)])
+    finally:
+        driver.exchange("StopSaving()")
+        driver.known_state(activated=True)
+        driver.restore_setting(setter, before)
+
+
 def program_runs(ctx: CaseContext) -> None:
     if not ctx.target.is_emulator:
         ctx.skip("StartSaving and StartProgram would overwrite and run an offline program on the robot")
@@ -687,6 +716,14 @@ def behaviour_cases(specs: SpecSet) -> list[Case]:
             "StartSaving while saving gets [1030]; a state change while saving aborts it with [1031]",
             saving_errors,
             ["CODE-1031", "CMD-StartSaving"],
+        ),
+        _case(
+            specs,
+            "CODE-1029",
+            "A command beyond the offline-program size (13,000) gets [1029] and saving stops",
+            program_full,
+            ["CMD-StartSaving", "CMD-StopSaving"],
+            needs=["motion"],
         ),
         _case(
             specs,

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from conformance.emulator import Emulator, Invocation, Robot
+from conformance.emulator._robot import QueuedCommand
 from conformance.emulator._server import ControlConnection
 
 
@@ -239,7 +240,20 @@ class UpgradeAcceptsConnections(Emulator):
         return self.control is None
 
 
+class ProgramWithoutLimit(Robot):
+    """An offline program takes commands beyond its 13,000 without [1029] (Table 1)."""
+
+    def queue_command(self, invocation: Invocation) -> None:
+        if self.saving_program is not None:
+            program = self.saved_programs.get(str(self.saving_program), [])
+            if len(program) >= self.catalog.program_capacity:
+                program.append(QueuedCommand(invocation.name, invocation.values, invocation.text))
+                return
+        super().queue_command(invocation)
+
+
 STIMULUS_MUTANTS: tuple[tuple[str, dict[str, Any], tuple[str, ...], frozenset[str]], ...] = (
+    ("program-without-limit", {"robot_class": ProgramWithoutLimit}, ("CODE-1029",), frozenset({"CODE-1029"})),
     ("activates-under-estop", {"robot_class": ActivatesUnderEstop}, ("CODE-1013",), frozenset({"CODE-1013"})),
     ("overload-on-control", {"robot_class": OverloadOnControlOnly}, ("CODE-3048",), frozenset({"CODE-3048"})),
     ("hard-decel-short", {"robot_class": HardDecelerationShort}, ("CODE-2226",), frozenset({"CODE-2226"})),
