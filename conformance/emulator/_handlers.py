@@ -66,6 +66,10 @@ class Robot(RobotCore):
     # ----------------------------------------------------------------------------------------------
     def check_preconditions(self, name: str, rule: CommandRule | None, values: tuple[Value, ...]) -> None:
         super().check_preconditions(name, rule, values)
+        if self.mastering_lost and rule is not None and rule.queued and rule.category == "motion":
+            # Table 1 [1024][Mastering needed. - Command: '…']: which commands it refuses is not
+            # stated; the emulator's reading is every motion command (the robot cannot position itself).
+            raise CommandRefused(1024)
         if self.saving_program is not None and self.aborts_saving(name, rule):
             self.saved_programs.pop(str(self.saving_program), None)
             self.saving_program = None
@@ -161,6 +165,8 @@ class Robot(RobotCore):
             return
         if self.activation_blocked():
             raise CommandRefused(1013)
+        if self.tool_firmware_outdated:
+            raise CommandRefused(3039)  # Table 1: "External tool firmware must be updated." (activation)
         self.activated = True
         self.homed = True  # the MCS500 needs no homing (BT › Homing); hs = 1 once activated
         self.error = False
@@ -421,6 +427,7 @@ class Robot(RobotCore):
         program = inv.integer(0) if inv.values else 1
         self.saving_program = program
         self.saved_programs[str(program)] = []
+        self.invalid_programs.discard(str(program))  # saved anew: no longer the damaged one
         self.reply(2060)
 
     def cmd_StopSaving(self, inv: Invocation) -> None:
@@ -438,6 +445,8 @@ class Robot(RobotCore):
         program = self.saved_programs.get(name)
         if not program:
             raise CommandRefused(3017)
+        if name in self.invalid_programs:
+            raise CommandRefused(3020)  # Table 1: "Offline program … is invalid" (reported damaged, [3014])
         self.reply(2063, f"Offline program {name} started.")
         for item in program:
             self.enqueue(QueuedCommand(item.name, item.values, item.text))
@@ -1366,6 +1375,10 @@ class Robot(RobotCore):
         one still blocks activation until the reboot.
         """
         if code in REPORT_ONLY_FAULTS:
+            if (
+                code == 3014
+            ):  # "a saved offline program is damaged": every saved one, by the emulator's choice
+                self.invalid_programs.update(self.saved_programs)
             self.reply(code, self.text_for(code))
             return
         resettable = code not in NON_RESETTABLE_FAULTS
@@ -1406,6 +1419,14 @@ class Robot(RobotCore):
         self.stop_and_clear()
         self.update_motion_flags()
         self.emit(2226, f"{self.timestamp_us()},0,0.000000,0.000000", control=False, monitoring=True)
+
+    def stimulus_mastering_lost(self, lost: bool) -> None:
+        """Table 1 [1024]: mastering lost (a hardware condition); motion commands are refused meanwhile."""
+        self.mastering_lost = lost
+
+    def stimulus_tool_firmware_outdated(self, outdated: bool) -> None:
+        """Table 1 [3039]: the external tool's firmware must be updated; ActivateRobot fails meanwhile."""
+        self.tool_firmware_outdated = outdated
 
     def stimulus_firmware_upgrade(self, upgrading: bool) -> None:
         """Table 1 [3002]: while a firmware upgrade is in progress new control connections are refused."""

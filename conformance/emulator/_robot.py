@@ -317,6 +317,9 @@ class RobotCore:
         self.torque_limit_exceeded = False
         self.drive_overload = False  # Table 3 [3048]: drive 1 near or in overload (stimulus)
         self.firmware_upgrading = False  # Table 1 [3002]: new control connections refused (stimulus)
+        self.mastering_lost = False  # Table 1 [1024]: motion commands refused (stimulus)
+        self.tool_firmware_outdated = False  # Table 1 [3039]: activation fails (stimulus)
+        self.invalid_programs: set[str] = set()  # Table 1 [3020]: damaged programs ([3014])
         self.minor_error_active = False
         self.last_checkpoint = 0
         self.last_discarded_checkpoint = 0

@@ -24,6 +24,8 @@ SWITCHES = {
     "torque-limit": "stimulus_torque_limit",
     "drive-overload": "stimulus_drive_overload",
     "firmware-upgrade": "stimulus_firmware_upgrade",
+    "mastering-lost": "stimulus_mastering_lost",
+    "tool-firmware-outdated": "stimulus_tool_firmware_outdated",
 }
 #: Stimuli without an argument, and the robot method each calls.
 ACTIONS = {

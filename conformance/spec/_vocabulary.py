@@ -58,6 +58,8 @@ STIMULUS_COMMANDS = (
     "drive-overload",
     "hard-deceleration",
     "firmware-upgrade",
+    "mastering-lost",
+    "tool-firmware-outdated",
     "status",
 )
 

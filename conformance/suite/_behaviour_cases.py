@@ -544,6 +544,34 @@ def program_full(ctx: CaseContext) -> None:
         driver.restore_setting(setter, before)
 
 
+def program_invalid(ctx: CaseContext) -> None:
+    """Table 1 [3020][Offline program … is invalid]: StartProgram of a saved program reported damaged
+    ([3014], raised by the stimulus port) is refused (RC › StartProgram lists [3020])."""
+    if not ctx.target.is_emulator:
+        ctx.skip("StartSaving would overwrite an offline program on the robot")
+    driver = Driver(ctx)
+    driver.known_state(activated=True)
+    try:
+        driver.exchange(f"StartSaving({PROGRAM_NUMBER})")
+        driver.exchange("Delay(0.01)")
+        driver.exchange("StopSaving()")
+        mark = driver.control.mark()
+        stimulate(driver, "fault 3014")
+        _wait(driver, {3014}, mark, REPLY_WAIT_S)
+        started = driver.exchange(f"StartProgram({PROGRAM_NUMBER})")
+        _expect(
+            driver,
+            "CODE-3020",
+            "StartProgram of a damaged program",
+            started.messages,
+            [ExpectedMessage(3020)],
+        )
+    finally:
+        driver.exchange(f"StartSaving({PROGRAM_NUMBER})")  # saved anew, empty: no longer damaged
+        driver.exchange("StopSaving()")
+        driver.known_state(activated=True)
+
+
 def program_runs(ctx: CaseContext) -> None:
     if not ctx.target.is_emulator:
         ctx.skip("StartSaving and StartProgram would overwrite and run an offline program on the robot")
@@ -724,6 +752,14 @@ def behaviour_cases(specs: SpecSet) -> list[Case]:
             program_full,
             ["CMD-StartSaving", "CMD-StopSaving"],
             needs=["motion"],
+        ),
+        _case(
+            specs,
+            "CODE-3020",
+            "StartProgram of a saved program reported damaged ([3014]) gets [3020]",
+            program_invalid,
+            ["CMD-StartProgram", "CODE-3014"],
+            needs=["motion", "stimulus", "stimulus:fault"],
         ),
         _case(
             specs,

@@ -69,6 +69,39 @@ def activation_refused_under_estop(ctx: CaseContext) -> None:
         driver.known_state(activated=True)
 
 
+# ------------------------------------------------------------------------------ refusals under a condition
+def _refused_while(
+    code_number: int, condition: str, command: str, activated: bool
+) -> Callable[[CaseContext], None]:
+    """While the stimulus ``condition`` holds, ``command`` is refused with [code] (Table 1)."""
+
+    def run(ctx: CaseContext) -> None:
+        driver = Driver(ctx)
+        code = driver.specs.codes[code_number]
+        driver.known_state(activated=activated)
+        stimulate(driver, f"{condition} 1")
+        try:
+            exchange = driver.exchange(command, timeout=ACTIVATION_WAIT_S)
+            if exchange.code != code_number:
+                driver.report(
+                    Deviation(
+                        code.id,
+                        code.section,
+                        f"[{code_number}] to {command} while {condition} (Table 1: {code.title})",
+                        str(exchange.message) if exchange.message is not None else "no reply",
+                        f"{command} was not refused with [{code_number}] while {condition}",
+                        exchange.transcript,
+                    )
+                )
+            elif exchange.message is not None:
+                driver.judge(payload_conforms, exchange.message, code, exchange.transcript)
+        finally:
+            ctx.stimulus().send(f"{condition} 0", timeout=driver.wait_s())
+            driver.known_state(activated=True)
+
+    return run
+
+
 # ------------------------------------------------------------------------------ monitoring-port states
 def _monitor_messages(
     driver: Driver, monitor: MonitoringChannel, since: int, code: int, count: int
@@ -218,4 +251,26 @@ def stimulus_cases(specs: SpecSet) -> list[Case]:
             planned=("stimulus firmware-upgrade 1",),
         ),
     ]
-    return [case for case in cases if all(number in specs.codes for number in (1013, 3048, 2226, 3002))]
+    cases += [
+        make_case(
+            specs,
+            "CODE-1024",
+            "A motion command while mastering is lost gets [1024] (Table 1)",
+            _refused_while(1024, "mastering-lost", "MoveJointsRel(0,0,0,0)", activated=True),
+            markers=["command"],
+            needs=["motion", "stimulus", "stimulus:mastering-lost"],
+            planned=("stimulus mastering-lost 1",),
+        ),
+        make_case(
+            specs,
+            "CODE-3039",
+            "ActivateRobot while the external tool needs a firmware update gets [3039] (Table 1)",
+            _refused_while(3039, "tool-firmware-outdated", "ActivateRobot()", activated=False),
+            requirements=["CMD-ActivateRobot"],
+            markers=["command"],
+            needs=["deactivation", "stimulus", "stimulus:tool-firmware-outdated"],
+            planned=("stimulus tool-firmware-outdated 1",),
+        ),
+    ]
+    numbers = (1013, 3048, 2226, 3002, 1024, 3039)
+    return [case for case in cases if all(number in specs.codes for number in numbers)]

@@ -252,8 +252,45 @@ class ProgramWithoutLimit(Robot):
         super().queue_command(invocation)
 
 
+class MasteringLostIgnored(Robot):
+    """Motion commands are accepted while mastering is lost (Table 1: [1024])."""
+
+    def stimulus_mastering_lost(self, lost: bool) -> None:
+        return
+
+
+class ActivatesWithOutdatedTool(Robot):
+    """ActivateRobot succeeds while the external tool's firmware must be updated (Table 1: [3039])."""
+
+    def stimulus_tool_firmware_outdated(self, outdated: bool) -> None:
+        return
+
+
+class DamagedProgramRuns(Robot):
+    """A saved program reported damaged ([3014]) still starts (Table 1: [3020] invalid)."""
+
+    def stimulus_fault(self, code: int) -> None:
+        if code == 3014:
+            self.reply(code, self.text_for(code))
+            return
+        super().stimulus_fault(code)
+
+
 STIMULUS_MUTANTS: tuple[tuple[str, dict[str, Any], tuple[str, ...], frozenset[str]], ...] = (
     ("program-without-limit", {"robot_class": ProgramWithoutLimit}, ("CODE-1029",), frozenset({"CODE-1029"})),
+    (
+        "mastering-lost-ignored",
+        {"robot_class": MasteringLostIgnored},
+        ("CODE-1024",),
+        frozenset({"CODE-1024"}),
+    ),
+    (
+        "activates-with-outdated-tool",
+        {"robot_class": ActivatesWithOutdatedTool},
+        ("CODE-3039",),
+        frozenset({"CODE-3039"}),
+    ),
+    ("damaged-program-runs", {"robot_class": DamagedProgramRuns}, ("CODE-3020",), frozenset({"CODE-3020"})),
     ("activates-under-estop", {"robot_class": ActivatesUnderEstop}, ("CODE-1013",), frozenset({"CODE-1013"})),
     ("overload-on-control", {"robot_class": OverloadOnControlOnly}, ("CODE-3048",), frozenset({"CODE-3048"})),
     ("hard-decel-short", {"robot_class": HardDecelerationShort}, ("CODE-2226",), frozenset({"CODE-2226"})),
