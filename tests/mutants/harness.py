@@ -67,18 +67,36 @@ def emulator(**config: Any) -> Iterator[Target]:
         thread.stop()
 
 
-def run_cases(patterns: Iterable[str], **config: Any) -> Verdicts:
-    """Run the cases whose id matches one of ``patterns`` (globs) against an emulator made from ``config``."""
+@dataclass(frozen=True)
+class _ScaledOptions(RunOptions):
+    """Run options whose waits are scaled by ``scale`` instead of the profile's factor."""
+
+    scale: float = 0.5
+
+    @property
+    def time_scale(self) -> float:
+        return self.scale
+
+
+def run_cases(patterns: Iterable[str], time_scale: float | None = None, **config: Any) -> Verdicts:
+    """Run the cases whose id matches one of ``patterns`` (globs) against an emulator made from ``config``.
+
+    ``time_scale`` shortens every wait below the quick profile's: for a mutant whose deviation is a
+    message that never comes, so the test does not wait the whole step deadline for it.
+    """
     wanted = list(patterns)
     cases = [case for case in collect_cases(specs()) if any(fnmatch.fnmatchcase(case.id, p) for p in wanted)]
     if not cases:
         raise AssertionError(f"no case matches {wanted}")
     with emulator(**config) as target:
-        options = RunOptions(
-            allow_motion=True,
-            profile=Profile.QUICK,
-            velocity_percent=DEFAULT_EMULATOR_VELOCITY_PERCENT,
-            connect_timeout_s=3.0,
+        settings: dict[str, Any] = {
+            "allow_motion": True,
+            "profile": Profile.QUICK,
+            "velocity_percent": DEFAULT_EMULATOR_VELOCITY_PERCENT,
+            "connect_timeout_s": 3.0,
+        }
+        options = (
+            RunOptions(**settings) if time_scale is None else _ScaledOptions(**settings, scale=time_scale)
         )
         runner = Runner(
             specs=specs(), target=target, options=options, factory=TransportChannelFactory(target)

@@ -288,6 +288,7 @@ class Mutant:
     cases: tuple[str, ...]
     requirements: frozenset[str]
     reset: Callable[[], None] | None = field(default=None)
+    time_scale: float | None = None  # shorter waits (harness.run_cases) for a message that never comes
 
     @property
     def description(self) -> str:
@@ -457,5 +458,13 @@ MUTANTS: tuple[Mutant, ...] = (
     ),
 )
 MUTANTS += tuple(Mutant(*entry) for entry in BEHAVIOUR_MUTANTS)
-MUTANTS += tuple(Mutant(*entry) for entry in SAFETY_MUTANTS)
-MUTANTS += tuple(Mutant(*entry) for entry in STIMULUS_MUTANTS)
+#: Mutants whose deviation is a message that never comes: their runs wait less for it (harness).
+MISSING_MESSAGE_MUTANTS = frozenset(
+    {"reboot-without-3083", "pstop2-clear-keeps-queue", "enabling-device-silent", "minor-error-reset-silent",
+     "overload-on-control"}
+)  # fmt: skip
+FAST_TIME_SCALE = 0.25
+MUTANTS += tuple(
+    Mutant(*entry, time_scale=FAST_TIME_SCALE if entry[0] in MISSING_MESSAGE_MUTANTS else None)
+    for entry in (*SAFETY_MUTANTS, *STIMULUS_MUTANTS)
+)

@@ -18,7 +18,7 @@ from mutants.mutants import MUTANTS, Mutant
 def test_the_suite_reports_a_deviation_on_the_broken_requirement(mutant: Mutant) -> None:
     if mutant.reset is not None:
         mutant.reset()
-    verdicts = run_cases(mutant.cases, **mutant.config)
+    verdicts = run_cases(mutant.cases, mutant.time_scale, **mutant.config)
     found = verdicts.deviation_requirements()
     assert mutant.requirements <= found, (
         f"{mutant.name} ({mutant.description}) was not flagged on {sorted(mutant.requirements - found)}\n"
