@@ -66,6 +66,10 @@ class Robot(RobotCore):
     # ----------------------------------------------------------------------------------------------
     def check_preconditions(self, name: str, rule: CommandRule | None, values: tuple[Value, ...]) -> None:
         super().check_preconditions(name, rule, values)
+        if self.mastering_lost and rule is not None and rule.queued and rule.category == "motion":
+            # Table 1 [1024][Mastering needed. - Command: '…']: which commands it refuses is not
+            # stated; the emulator's reading is every motion command (the robot cannot position itself).
+            raise CommandRefused(1024)
         if self.saving_program is not None and self.aborts_saving(name, rule):
             self.saved_programs.pop(str(self.saving_program), None)
             self.saving_program = None
@@ -91,9 +95,13 @@ class Robot(RobotCore):
             raise CommandRefused(1000)  # Table 1: "Maximum number of queued commands reached."
         self.recovery_limitation(invocation)
         if self.saving_program is not None:
-            self.saved_programs.setdefault(str(self.saving_program), []).append(
-                QueuedCommand(invocation.name, invocation.values, invocation.text)
-            )
+            program = self.saved_programs.setdefault(str(self.saving_program), [])
+            if len(program) >= self.catalog.program_capacity:
+                # Table 1 [1029]: "Offline program full. Maximum program size is 13,000 commands. Saving
+                # stopped." The commands saved so far are kept.
+                self.saving_program = None
+                raise CommandRefused(1029)
+            program.append(QueuedCommand(invocation.name, invocation.values, invocation.text))
         if invocation.name.startswith("Set") and invocation.name != "SetCheckpoint":
             self.store_setting(invocation.name, invocation.values, active=False)
         if invocation.name in ("SetConf", "SetConfTurn"):  # MC pp. 153-154: also disables automatic selection
@@ -157,6 +165,8 @@ class Robot(RobotCore):
             return
         if self.activation_blocked():
             raise CommandRefused(1013)
+        if self.tool_firmware_outdated:
+            raise CommandRefused(3039)  # Table 1: "External tool firmware must be updated." (activation)
         self.activated = True
         self.homed = True  # the MCS500 needs no homing (BT › Homing); hs = 1 once activated
         self.error = False
@@ -417,6 +427,7 @@ class Robot(RobotCore):
         program = inv.integer(0) if inv.values else 1
         self.saving_program = program
         self.saved_programs[str(program)] = []
+        self.invalid_programs.discard(str(program))  # saved anew: no longer the damaged one
         self.reply(2060)
 
     def cmd_StopSaving(self, inv: Invocation) -> None:
@@ -434,6 +445,8 @@ class Robot(RobotCore):
         program = self.saved_programs.get(name)
         if not program:
             raise CommandRefused(3017)
+        if name in self.invalid_programs:
+            raise CommandRefused(3020)  # Table 1: "Offline program … is invalid" (reported damaged, [3014])
         self.reply(2063, f"Offline program {name} started.")
         for item in program:
             self.enqueue(QueuedCommand(item.name, item.values, item.text))
@@ -1306,7 +1319,9 @@ class Robot(RobotCore):
         if mode == self.operation_mode:
             return
         self.operation_mode = mode
-        self.set_safety_state(3080, 1 if mode == 0 else 2)
+        # Every change of the key position is a stop of its own, announced even when the previous one
+        # was not reset yet (Manual → Automatic without the Reset button in between).
+        self.set_safety_state(3080, 1 if mode == 0 else 2, repeat=True)
         if self.activated:
             self.stop_and_clear()
             self.emit(2044, self.text_for(2044), control=True, monitoring=True)
@@ -1360,6 +1375,10 @@ class Robot(RobotCore):
         one still blocks activation until the reboot.
         """
         if code in REPORT_ONLY_FAULTS:
+            if (
+                code == 3014
+            ):  # "a saved offline program is damaged": every saved one, by the emulator's choice
+                self.invalid_programs.update(self.saved_programs)
             self.reply(code, self.text_for(code))
             return
         resettable = code not in NON_RESETTABLE_FAULTS
@@ -1382,6 +1401,36 @@ class Robot(RobotCore):
             self.publish_status()
         elif exceeded and severity == 4:
             self.enter_error_mode(3029, self.text_for(3029))
+
+    def stimulus_drive_overload(self, overloaded: bool) -> None:
+        """Table 3 [3048][flags]: one flag per drive, drive 1 first, 1 when near or in overload; a state
+        message (chg) of the monitoring port. The stimulus overloads drive 1."""
+        if overloaded == self.drive_overload:
+            return
+        self.drive_overload = overloaded
+        flags = [int(overloaded)] + [0] * (len(self.motion.joints) - 1)
+        self.emit(3048, ",".join(str(flag) for flag in flags), control=False, monitoring=True)
+
+    def stimulus_hard_deceleration(self) -> None:
+        """Table 3 [2226][t,hardDecel,linDistance,angDistance]: a hard deceleration starts (1) and, once
+        the robot has stopped, finishes (0) with the distances covered meanwhile (0 for a robot at rest;
+        the units are not stated)."""
+        self.emit(2226, f"{self.timestamp_us()},1,0.000000,0.000000", control=False, monitoring=True)
+        self.stop_and_clear()
+        self.update_motion_flags()
+        self.emit(2226, f"{self.timestamp_us()},0,0.000000,0.000000", control=False, monitoring=True)
+
+    def stimulus_mastering_lost(self, lost: bool) -> None:
+        """Table 1 [1024]: mastering lost (a hardware condition); motion commands are refused meanwhile."""
+        self.mastering_lost = lost
+
+    def stimulus_tool_firmware_outdated(self, outdated: bool) -> None:
+        """Table 1 [3039]: the external tool's firmware must be updated; ActivateRobot fails meanwhile."""
+        self.tool_firmware_outdated = outdated
+
+    def stimulus_firmware_upgrade(self, upgrading: bool) -> None:
+        """Table 1 [3002]: while a firmware upgrade is in progress new control connections are refused."""
+        self.firmware_upgrading = upgrading
 
     def stimulus_drop_connection(self) -> None:
         """The robot sees the control connection drop (§3.3.6)."""

@@ -55,6 +55,11 @@ STIMULUS_COMMANDS = (
     "fault",
     "torque-limit",
     "drop-connection",
+    "drive-overload",
+    "hard-deceleration",
+    "firmware-upgrade",
+    "mastering-lost",
+    "tool-firmware-outdated",
     "status",
 )
 

@@ -10,7 +10,7 @@ the planner's (small, inside the joint envelope, back to where it started).
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
@@ -134,7 +134,34 @@ def _case(
 
 
 # ---------------------------------------------------------------------------------- §3.1.5 defaults
+def _deactivate_by_command(driver: Driver) -> str:
+    driver.deactivate()
+    return "after DeactivateRobot and ActivateRobot (its default)"
+
+
+def _deactivate_by_estop(driver: Driver) -> str:
+    """§3.1.5: motion settings "are also initialized every time the robot is deactivated (e.g., after an
+    emergency stop)"; §3.3.3: the E-Stop deactivates the robot; released, then Reset, it can be activated."""
+    mark = driver.control.mark()
+    stimulate(driver, "estop 1")
+    try:
+        driver.wait_for({2004}, since=mark, timeout=EVENT_WAIT_S)
+    except DeadlineExceeded:
+        pass  # the [2004] is judged by SEQ-ESTOP; the state is what matters here
+    stimulate(driver, "estop 0")
+    stimulate(driver, "reset")
+    return "after an E-Stop, the Reset button and ActivateRobot (its default)"
+
+
 def defaults_on_deactivation(ctx: CaseContext) -> None:
+    _defaults_after(ctx, _deactivate_by_command)
+
+
+def defaults_after_estop(ctx: CaseContext) -> None:
+    _defaults_after(ctx, _deactivate_by_estop)
+
+
+def _defaults_after(ctx: CaseContext, deactivate: Callable[[Driver], str]) -> None:
     driver = Driver(ctx)
     specs = driver.specs
     requirement, section = rule(specs, "PROTO-DEFAULTS-DEACTIVATION")
@@ -144,7 +171,7 @@ def defaults_on_deactivation(ctx: CaseContext) -> None:
     try:
         for command, args in changed:
             driver.exchange(f"{command.name}({','.join(args)})")
-        driver.deactivate()
+        when = deactivate(driver)
         driver.activate()
         for command, _ in changed:
             default = _default(specs, command)
@@ -157,7 +184,7 @@ def defaults_on_deactivation(ctx: CaseContext) -> None:
                 command.readback or command.name,
                 default,
                 driver.read_setting(command),
-                "after DeactivateRobot and ActivateRobot (its default)",
+                when,
             )
     finally:
         driver.known_state(activated=True)
@@ -488,6 +515,63 @@ def saving_errors(ctx: CaseContext) -> None:
         driver.exchange("StopSaving()")
 
 
+def program_full(ctx: CaseContext) -> None:
+    """Table 1 [1029]: "Offline program full. Maximum program size is 13,000 commands. Saving stopped."
+    (robots/<model>.yaml offline_programs.max_commands). Saved while activated: each SetJointVel also
+    runs at once, so the motion queue never fills first; the setting is put back afterwards."""
+    if not ctx.target.is_emulator:
+        ctx.skip("StartSaving would overwrite an offline program on the robot")
+    driver = Driver(ctx)
+    programs = driver.specs.robot.data.get("offline_programs")
+    limit = programs.get("max_commands", 13000) if isinstance(programs, Mapping) else 13000
+    limit = int(limit) if isinstance(limit, int) else 13000
+    driver.known_state(activated=True)
+    setter = driver.specs.commands["SetJointVel"]
+    before = driver.read_setting(setter)
+    try:
+        driver.exchange(f"StartSaving({PROGRAM_NUMBER})")
+        # One write of the whole program (the suite's own barrier after each would cost minutes).
+        driver.control.send_raw(b"SetJointVel(10)\x00" * limit)
+        full = driver.exchange("SetJointVel(10)", timeout=MOTION_WAIT_S)
+        _expect(
+            driver, "CODE-1029", f"command {limit + 1} of a program", full.messages, [ExpectedMessage(1029)]
+        )
+        stop = driver.exchange("StopSaving()")
+        _expect(driver, "CODE-1029", "StopSaving once saving stopped", stop.messages, [ExpectedMessage(1022)])
+    finally:
+        driver.exchange("StopSaving()")
+        driver.known_state(activated=True)
+        driver.restore_setting(setter, before)
+
+
+def program_invalid(ctx: CaseContext) -> None:
+    """Table 1 [3020][Offline program … is invalid]: StartProgram of a saved program reported damaged
+    ([3014], raised by the stimulus port) is refused (RC › StartProgram lists [3020])."""
+    if not ctx.target.is_emulator:
+        ctx.skip("StartSaving would overwrite an offline program on the robot")
+    driver = Driver(ctx)
+    driver.known_state(activated=True)
+    try:
+        driver.exchange(f"StartSaving({PROGRAM_NUMBER})")
+        driver.exchange("Delay(0.01)")
+        driver.exchange("StopSaving()")
+        mark = driver.control.mark()
+        stimulate(driver, "fault 3014")
+        _wait(driver, {3014}, mark, REPLY_WAIT_S)
+        started = driver.exchange(f"StartProgram({PROGRAM_NUMBER})")
+        _expect(
+            driver,
+            "CODE-3020",
+            "StartProgram of a damaged program",
+            started.messages,
+            [ExpectedMessage(3020)],
+        )
+    finally:
+        driver.exchange(f"StartSaving({PROGRAM_NUMBER})")  # saved anew, empty: no longer damaged
+        driver.exchange("StopSaving()")
+        driver.known_state(activated=True)
+
+
 def program_runs(ctx: CaseContext) -> None:
     if not ctx.target.is_emulator:
         ctx.skip("StartSaving and StartProgram would overwrite and run an offline program on the robot")
@@ -579,6 +663,15 @@ def behaviour_cases(specs: SpecSet) -> list[Case]:
         ),
         _case(
             specs,
+            "PROTO-DEFAULTS-DEACTIVATION/estop",
+            "Motion settings return to their defaults after an E-Stop (§3.1.5)",
+            defaults_after_estop,
+            ["PROTO-DEFAULTS-DEACTIVATION", "CMD-SetJointVel", "CMD-SetTrf"],
+            markers=["command", "safety"],
+            needs=["deactivation", "motion", "stimulus", "stimulus:estop", "stimulus:reset"],
+        ),
+        _case(
+            specs,
             "PROTO-PERSISTENT",
             "A persistent setting survives RebootRobot; boot settings return to their defaults",
             persistent_across_reboot,
@@ -651,6 +744,22 @@ def behaviour_cases(specs: SpecSet) -> list[Case]:
             "StartSaving while saving gets [1030]; a state change while saving aborts it with [1031]",
             saving_errors,
             ["CODE-1031", "CMD-StartSaving"],
+        ),
+        _case(
+            specs,
+            "CODE-1029",
+            "A command beyond the offline-program size (13,000) gets [1029] and saving stops",
+            program_full,
+            ["CMD-StartSaving", "CMD-StopSaving"],
+            needs=["motion"],
+        ),
+        _case(
+            specs,
+            "CODE-3020",
+            "StartProgram of a saved program reported damaged ([3014]) gets [3020]",
+            program_invalid,
+            ["CMD-StartProgram", "CODE-3014"],
+            needs=["motion", "stimulus", "stimulus:fault"],
         ),
         _case(
             specs,

@@ -23,6 +23,7 @@ from conformance.emulator._robot import Value
 from conformance.emulator._server import ControlConnection
 from conformance.protocol import Command
 from mutants.behaviour_mutants import BEHAVIOUR_MUTANTS
+from mutants.safety_mutants import SAFETY_MUTANTS, STIMULUS_MUTANTS
 
 
 # ------------------------------------------------------------------------------------------ replies
@@ -287,6 +288,7 @@ class Mutant:
     cases: tuple[str, ...]
     requirements: frozenset[str]
     reset: Callable[[], None] | None = field(default=None)
+    time_scale: float | None = None  # shorter waits (harness.run_cases) for a message that never comes
 
     @property
     def description(self) -> str:
@@ -456,3 +458,13 @@ MUTANTS: tuple[Mutant, ...] = (
     ),
 )
 MUTANTS += tuple(Mutant(*entry) for entry in BEHAVIOUR_MUTANTS)
+#: Mutants whose deviation is a message that never comes: their runs wait less for it (harness).
+MISSING_MESSAGE_MUTANTS = frozenset(
+    {"reboot-without-3083", "pstop2-clear-keeps-queue", "enabling-device-silent", "minor-error-reset-silent",
+     "overload-on-control"}
+)  # fmt: skip
+FAST_TIME_SCALE = 0.25
+MUTANTS += tuple(
+    Mutant(*entry, time_scale=FAST_TIME_SCALE if entry[0] in MISSING_MESSAGE_MUTANTS else None)
+    for entry in (*SAFETY_MUTANTS, *STIMULUS_MUTANTS)
+)
