@@ -59,6 +59,8 @@ class RunOptions:
     dry_run: bool = False
     connect_timeout_s: float = 5.0
     max_duration_s: float | None = None  # --max-duration; None: RUN_BOUND_S scaled by the profile
+    #: Replaces the profile's time scale (tests that prove a missing message shorten every wait).
+    time_scale_override: float | None = None
 
     @property
     def run_bound_s(self) -> float:
@@ -74,6 +76,8 @@ class RunOptions:
 
     @property
     def time_scale(self) -> float:
+        if self.time_scale_override is not None:
+            return self.time_scale_override
         return PROFILE_SETTINGS[self.profile].time_scale
 
     def scaled(self, seconds: float) -> float:

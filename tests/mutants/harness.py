@@ -67,17 +67,6 @@ def emulator(**config: Any) -> Iterator[Target]:
         thread.stop()
 
 
-@dataclass(frozen=True)
-class _ScaledOptions(RunOptions):
-    """Run options whose waits are scaled by ``scale`` instead of the profile's factor."""
-
-    scale: float = 0.5
-
-    @property
-    def time_scale(self) -> float:
-        return self.scale
-
-
 def run_cases(patterns: Iterable[str], time_scale: float | None = None, **config: Any) -> Verdicts:
     """Run the cases whose id matches one of ``patterns`` (globs) against an emulator made from ``config``.
 
@@ -95,9 +84,7 @@ def run_cases(patterns: Iterable[str], time_scale: float | None = None, **config
             "velocity_percent": DEFAULT_EMULATOR_VELOCITY_PERCENT,
             "connect_timeout_s": 3.0,
         }
-        options = (
-            RunOptions(**settings) if time_scale is None else _ScaledOptions(**settings, scale=time_scale)
-        )
+        options = RunOptions(**settings, time_scale_override=time_scale)
         runner = Runner(
             specs=specs(), target=target, options=options, factory=TransportChannelFactory(target)
         )
