@@ -159,22 +159,18 @@ def queue_cleared(driver: Driver) -> None:
     driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joint_target()) + ")")
     driver.exchange(f"SetCheckpoint({number})")
     enter_error_mode(driver)
-    try:
-        driver.control.wait_for(
-            lambda r: r.code == 3040 and (r.body or "").strip() == str(number),
-            timeout=driver.wait_s(EVENT_WAIT_S),
-            since=mark,
-        )
-    except DeadlineExceeded:
-        driver.report(
-            Deviation(
-                requirement,
-                section,
-                f"[3040][{number}] when error mode clears the queue",
-                "no [3040]",
-                "the pending checkpoint was not discarded on entering error mode",
-            )
-        )
+    _expect_discarded(
+        driver,
+        number,
+        mark,
+        Deviation(
+            requirement,
+            section,
+            f"[3040][{number}] when error mode clears the queue",
+            "no [3040]",
+            "the pending checkpoint was not discarded on entering error mode",
+        ),
+    )
     leave_error_mode(driver)
     after = planner.checkpoint(timeout=MOTION_WAIT_S)
     window = driver.control.since(mark)
@@ -204,25 +200,34 @@ def refused_checkpoint_discarded(driver: Driver) -> None:
         exchange = driver.exchange(f"SetCheckpoint({number})")
         if exchange.code != 1011:
             return  # not refused (judged by PROTO-ERROR-MODE-REFUSE-1011): nothing discarded to judge
-        try:
-            driver.control.wait_for(
-                lambda r: r.code == 3040 and (r.body or "").strip() == str(number),
-                timeout=driver.wait_s(EVENT_WAIT_S),
-                since=mark,
-            )
-        except DeadlineExceeded:
-            driver.report(
-                Deviation(
-                    code.id,
-                    code.section,
-                    f"[3040][{number}] after SetCheckpoint({number}) was refused with [1011] (ERRATA-R-11)",
-                    "no [3040]",
-                    "a checkpoint refused in error mode, which will never be reached, was not discarded",
-                    exchange.transcript,
-                )
-            )
+        _expect_discarded(
+            driver,
+            number,
+            mark,
+            Deviation(
+                code.id,
+                code.section,
+                f"[3040][{number}] after SetCheckpoint({number}) was refused with [1011] (ERRATA-R-11)",
+                "no [3040]",
+                "a checkpoint refused in error mode, which will never be reached, was not discarded",
+                exchange.transcript,
+            ),
+        )
     finally:
         leave_error_mode(driver)
+
+
+def _expect_discarded(driver: Driver, number: int, mark: int, missing: Deviation) -> None:
+    """MC › SetCheckpoint, §3.2.3: a checkpoint that will never be reached is discarded with [3040][n];
+    ``missing`` is reported when it does not come."""
+    try:
+        driver.control.wait_for(
+            lambda r: r.code == 3040 and (r.body or "").strip() == str(number),
+            timeout=driver.wait_s(EVENT_WAIT_S),
+            since=mark,
+        )
+    except DeadlineExceeded:
+        driver.report(missing)
 
 
 def reset_and_resume(driver: Driver) -> None:
