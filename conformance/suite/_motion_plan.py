@@ -173,17 +173,22 @@ class MotionPlanner:
                 timeout=waited,
             )
         except DeadlineExceeded as silence:
-            self._checkpoint_missing(number, silence)
+            self._checkpoint_missing(number, mark, silence)
         return number
 
-    def _checkpoint_missing(self, number: int, silence: DeadlineExceeded) -> None:
+    def _checkpoint_missing(self, number: int, mark: int, silence: DeadlineExceeded) -> None:
         """MC › SetCheckpoint: [3030][n] once the motion queued before it has run. Without it the suite
-        cannot know when a move ended, so every motion case needs it (a shared set-up). Judged by state:
-        a robot still busy (eob 0) or paused has not reached the checkpoint yet — no verdict; an idle one
-        that did not report it broke the rule."""
+        cannot know when a move ended, so every motion case needs it (a shared set-up). Judged by state,
+        not by how long the wait was: a robot still busy (eob 0) or paused has not reached the checkpoint
+        yet — no verdict; one that reports end of block (eob 1) has run it, and replies come in order,
+        so its [3030][n] must be there before that status reply."""
         ctx = self.driver.ctx
         ctx.judge_silence(silence)
         values = self.driver.status()  # answered: the endpoint is alive
+        if any(
+            m.code == 3030 and (m.body or "").strip() == str(number) for m in self.driver.control.since(mark)
+        ):
+            return  # it came after all, before the status reply (a slow endpoint)
         if values.get("eob") == 0 or values.get("pm") == 1 or values.get("es") == 1:
             raise SuiteError(
                 f"SetCheckpoint({number}) not reached within {silence.timeout:g} s while the robot is "
@@ -193,7 +198,8 @@ class MotionPlanner:
             CHECKPOINT_GOAL,
             "CMD-SetCheckpoint",
             f"[3030][{number}] once the motion queued before SetCheckpoint({number}) has run",
-            f"nothing within {silence.timeout:g} s, and the robot is idle (eob=1)",
+            f"nothing within {silence.timeout:g} s, nor before the status reply that says end of block "
+            "(eob=1)",
         )
 
     def await_completion(self, exchange: Exchange) -> None:
