@@ -42,9 +42,28 @@ def _plugin_is_installed() -> bool:
     )
 
 
-def _run_pytest(tmp_path: Path, port: int, *extra: str) -> subprocess.CompletedProcess[str]:
+BLOCKING_SUITE = '''
+"""A fake suite whose first case finds a set-up the endpoint breaks; the next two need it."""
+from conformance.checks._findings import Deviation
+from engine_fakes import case
+
+
+def needs_activation(ctx):
+    ctx.check_blocked("activated")
+    ctx.report(Deviation("CMD-ActivateRobot", "RC", "[2000]", "[2001]", "did not activate"))
+    ctx.block("activated", "CMD-ActivateRobot", "ActivateRobot() answered [2001]")
+
+
+def collect_cases(specs):
+    return [case(f"CMD-Case{n}", needs_activation) for n in range(3)]
+'''
+
+
+def _run_pytest(
+    tmp_path: Path, port: int, *extra: str, suite: str = FAKE_SUITE
+) -> subprocess.CompletedProcess[str]:
     (tmp_path / "fakesuite").mkdir(exist_ok=True)
-    (tmp_path / "fakesuite" / "__init__.py").write_text(textwrap.dedent(FAKE_SUITE))
+    (tmp_path / "fakesuite" / "__init__.py").write_text(textwrap.dedent(suite))
     (tmp_path / "conftest.py").write_text(textwrap.dedent(FAKE_CONFTEST))
     environment = dict(os.environ)
     environment["PYTHONPATH"] = os.pathsep.join([str(tmp_path), str(ENGINE_TESTS), str(REPO)])
@@ -142,3 +161,12 @@ def test_a_baseline_turns_a_known_deviation_into_an_xfail(tmp_path: Path) -> Non
         completed = _run_pytest(tmp_path, endpoint.port, f"--conformance-baseline={baseline}")
     output = completed.stdout + completed.stderr
     assert "1 failed, 1 passed, 1 skipped, 1 xfailed" in output, output
+
+
+def test_a_blocked_case_is_skipped_with_the_deviation_that_blocks_it(tmp_path: Path) -> None:
+    with FakeEndpoint() as endpoint:
+        completed = _run_pytest(tmp_path, endpoint.port, suite=BLOCKING_SUITE)
+    output = completed.stdout + completed.stderr
+    assert completed.returncode == 1, output  # the deviation that blocks the others fails its item
+    assert "1 failed, 2 skipped" in output, output
+    assert "blocked by CMD-ActivateRobot: ActivateRobot() answered [2001] (see case CMD-Case0)" in output
