@@ -3,6 +3,8 @@ the silent prefix, over-long commands, the bare-name form, unknown and malformed
 
 from __future__ import annotations
 
+import threading
+import time
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
@@ -163,6 +165,27 @@ def banner_monitoring_case(specs: SpecSet) -> Case:
     )
 
 
+def _working_control(driver: Driver) -> ControlChannel:
+    """A control connection that answers GetStatusRobot, retried while the robot may still hold the
+    connection just released (§3.1.1: it takes one client; it notices a closed one a moment later).
+
+    The retries are bounded by the connect timeout; their back-off decides no verdict.
+    """
+    deadline = time.monotonic() + driver.ctx.connect_timeout
+    pause = 0.02
+    while True:
+        channel = driver.ctx.open_control()
+        try:
+            driver.exchange("GetStatusRobot()", channel=channel)
+            return channel
+        except LinkError:
+            channel.close()
+            if time.monotonic() + pause > deadline:
+                raise
+        threading.Event().wait(pause)
+        pause = min(pause * 2, 0.5)
+
+
 def second_control_case(specs: SpecSet) -> Case:
     requirement, section = rule(specs, "PROTO-CONTROL-SECOND-REFUSED")
     single, single_section = rule(specs, "PROTO-CONTROL-SINGLE")
@@ -170,10 +193,9 @@ def second_control_case(specs: SpecSet) -> Case:
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
         ctx.release_control()
-        first = ctx.open_control()
         # The first connection works before the attempt: a failure afterwards is then the endpoint's
         # answer to the second connection, not a link that was already broken (an error, not a deviation).
-        driver.exchange("GetStatusRobot()", channel=first)
+        first = _working_control(driver)
         mark = ctx.recorder.mark()
         second = _raw_control(driver)
         try:
