@@ -2,7 +2,8 @@
 
 ``collect_cases(specs)`` gives, in run order: connection and framing rules, every command of
 commands.yaml (accepted, refused on an unmet precondition, wrong arity, boundary-outside arguments),
-monitoring, motion, error mode, every sequence of safety.yaml, and last a case that re-judges every
+monitoring, motion, error mode, every sequence of safety.yaml, the
+fixed transcripts of fixtures/transcripts/ (docs/transcripts.md), and last a case that re-judges every
 message received during the run.
 """
 
@@ -21,6 +22,7 @@ from conformance.suite._monitoring_cases import monitoring_cases
 from conformance.suite._motion_cases import motion_cases
 from conformance.suite._open_cases import open_cases
 from conformance.suite._sequence_cases import sequence_cases
+from conformance.transcripts._cases import transcript_cases
 
 if TYPE_CHECKING:
     from conformance.engine import Case
@@ -39,6 +41,7 @@ def collect_cases(specs: SpecSet) -> list[Case]:
         *fault_cases(specs),
         *sequence_cases(specs),
         *open_cases(specs),
+        *transcript_cases(specs),
         all_messages_case(specs),
     ]
     seen: set[str] = set()
