@@ -91,6 +91,28 @@ def build_parser() -> argparse.ArgumentParser:
     emulate.add_argument("--state-dir", type=Path, default=None, metavar="DIR")
     emulate.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
 
+    replay = sub.add_parser(
+        "replay", help="run transcripts (docs/transcripts.md) against an endpoint (default: bundled emulator)"
+    )
+    replay.add_argument("transcripts", nargs="+", type=Path, metavar="TRANSCRIPT.yaml")
+    replay.add_argument(
+        "--target", metavar="HOST", help="robot or emulator address (default: bundled emulator)"
+    )
+    replay.add_argument("--control-port", type=_port, default=10000, metavar="N")
+    replay.add_argument("--monitor-port", type=_port, default=10001, metavar="N")
+    replay.add_argument("--stimulus-port", type=_port, default=None, metavar="N")
+    replay.add_argument("--report-dir", type=Path, default=Path("conformance-report"), metavar="DIR")
+    replay.add_argument("--profile", choices=["quick", "standard", "thorough"], default="standard")
+    replay.add_argument("--allow-motion", action="store_true", help="allow motion commands on a real target")
+    replay.add_argument("--baseline", type=Path, default=None, metavar="FILE")
+    replay.add_argument("--max-duration", type=float, default=None, metavar="S")
+    replay.add_argument("--list", action="store_true", help="list the transcripts and exit")
+    replay.add_argument("--dry-run", action="store_true", help="print every command the replay would send")
+    replay.add_argument(
+        "--lint", action="store_true", help="only validate the transcripts (exit 1 on problems)"
+    )
+    replay.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
+
     spec = sub.add_parser("spec", help="lint the YAML specs or print their coverage")
     spec_sub = spec.add_subparsers(dest="spec_command", parser_class=_Parser)
     for name, text in (("lint", "validate specs/ (schemas and cross-checks)"), ("coverage", "counts")):
@@ -125,6 +147,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             from conformance import engine
 
             return engine.run_main(args)
+        if args.command == "replay":
+            from conformance.transcripts._main import replay_main
+
+            return replay_main(args)
     except KeyboardInterrupt:
         sys.stderr.write("meca-conformance: interrupted\n")
         return EXIT_USAGE
