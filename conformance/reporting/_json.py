@@ -13,6 +13,7 @@ from typing import Any
 from conformance import __version__
 from conformance.engine import CaseResult, Outcome, RunRecord
 from conformance.reporting._coverage import WireTally, coverage
+from conformance.transcripts._record import transcript_file_name
 
 REPORT_SCHEMA_ID = "meca-conformance/report/1"
 
@@ -72,6 +73,10 @@ def _case_entry(result: CaseResult) -> dict[str, Any]:
         "detail": result.detail or None,
         "markers": sorted(result.markers),
         "transcript": {"first": result.transcript_span[0], "end": result.transcript_span[1]},
+        # Written by ReportWriter for every deviation or error (docs/transcripts.md, failing cases).
+        "transcript_file": transcript_file_name(result.case_id)
+        if result.outcome in (Outcome.DEVIATION, Outcome.ERROR)
+        else None,
     }
 
 

@@ -10,7 +10,7 @@ import sys
 import time
 from pathlib import Path
 
-from conformance.engine import Case, CaseResult, RunRecord
+from conformance.engine import Case, CaseResult, Outcome, RunRecord
 from conformance.engine._channels import describe_error
 from conformance.reporting._coverage import WireTally
 from conformance.reporting._json import write_report_json
@@ -21,6 +21,9 @@ REPORT_JSON = "report.json"
 JUNIT_XML = "junit.xml"
 CAPTURE_PCAP = "capture.pcap"
 
+
+#: The outcomes that leave a transcript of the case in the report directory.
+FAILED_OUTCOMES = frozenset({Outcome.DEVIATION, Outcome.ERROR})
 
 #: Between two incremental writes at least this long passes (the final write is never skipped).
 REWRITE_INTERVAL_S = 1.0
@@ -33,6 +36,7 @@ class ReportWriter:
         self.report_dir = report_dir
         self._tally = WireTally()
         self._last_write: float | None = None
+        self._transcripts_written: set[str] = set()
 
     @property
     def report_path(self) -> Path:
@@ -54,6 +58,7 @@ class ReportWriter:
 
     def write(self, run: RunRecord, *, final: bool) -> None:
         self._last_write = time.monotonic()
+        self.write_transcripts(run)
         write_report_json(run, self.report_dir / REPORT_JSON, self._tally)
         write_junit(run, self.report_dir / JUNIT_XML)
         if final:
@@ -61,3 +66,32 @@ class ReportWriter:
                 write_pcap(tuple(run.recorder.entries), self.report_dir / CAPTURE_PCAP)
             except ImportError as error:  # scapy missing: the report must still be complete otherwise
                 sys.stderr.write(f"meca-conformance: capture.pcap not written: {describe_error(error)}\n")
+
+    def write_transcripts(self, run: RunRecord) -> None:
+        """``transcripts/<case-id>.yaml`` for every case whose outcome is deviation or error, once: what
+        the case sent and received, replayable by ``meca-conformance replay`` (docs/transcripts.md)."""
+        from conformance.transcripts import dump_transcript
+        from conformance.transcripts._record import failing_case_transcript, transcript_file_name
+
+        for result in run.results:
+            if result.outcome not in FAILED_OUTCOMES or result.case_id in self._transcripts_written:
+                continue
+            self._transcripts_written.add(result.case_id)
+            first, end = result.transcript_span
+            document = failing_case_transcript(
+                result.case_id,
+                result.title,
+                result.requirements,
+                result.section,
+                tuple(run.recorder.entries[first:end]),
+                result.deviations,
+                result.reason,
+            )
+            path = self.report_dir / transcript_file_name(result.case_id)
+            try:
+                path.parent.mkdir(parents=True, exist_ok=True)
+                path.write_text(dump_transcript(document), encoding="utf-8")
+            except OSError as error:
+                sys.stderr.write(
+                    f"meca-conformance: transcript not written to {path}: {describe_error(error)}\n"
+                )

@@ -48,6 +48,7 @@ class TranscriptRunner:
         self.channels: dict[str, Any] = {}
         self.ports: dict[str, str] = {}
         self.cursors: dict[str, int] = {}
+        self.sent: set[str] = set()  # connections with a command sent since their last expect
 
     # ------------------------------------------------------------------ the case
     def run(self) -> None:
@@ -83,7 +84,11 @@ class TranscriptRunner:
         elif isinstance(step, Send):
             channel = self._channel(step.on)
             mark = channel.send_raw(step.data)
-            self.cursors[step.on] = max(self.cursors.get(step.on, 0), mark)
+            # The next expect looks at what follows the first command sent since the last expect: replies
+            # to a burst of commands may come before its last one is sent.
+            if step.on not in self.sent:
+                self.sent.add(step.on)
+                self.cursors[step.on] = max(self.cursors.get(step.on, 0), mark)
         elif isinstance(step, Stimulus):
             reply = self.ctx.stimulus().send(step.command, timeout=self.ctx.wait(Wait.REPLY))
             if not reply.startswith("ok") and verdict:
@@ -152,6 +157,7 @@ class TranscriptRunner:
 
     def _expect(self, step: Expect, verdict: bool) -> None:
         channel = self._channel(step.on)
+        self.sent.discard(step.on)
         start = self.cursors.get(step.on, 0)
         timeout = self.ctx.timeout(step.within) if step.within is not None else self.ctx.wait(Wait.REPLY)
         items = step.items
