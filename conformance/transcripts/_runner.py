@@ -191,6 +191,10 @@ class TranscriptRunner:
             return
         if not verdict:
             raise _Failed(problem)
+        if silence is not None and not isinstance(silence, DeadlineExceeded):
+            # The endpoint closed or reset the connection: the link's failure, never a verdict (the
+            # transport's rule); only a silence on an open connection is put to the liveness probe.
+            raise silence
         if silence is not None or (step.closed and problem.startswith("the connection")):
             self._judge_silence(silence or DeadlineExceeded(problem, timeout=timeout))
         requirement = self._requirement(step, result)

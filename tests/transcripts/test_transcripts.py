@@ -67,6 +67,10 @@ BROKEN: dict[str, tuple[dict[str, Any], str]] = {
     "TX-3.3.1-error-mode": ({"robot_class": dropping(2005)}, "PROTO-ERROR-MODE-RESET"),
     "TX-3.3.2-pstop2": ({"robot_class": dropping(3032)}, "SEQ-PSTOP2-CLEAR"),
     "TX-3.3.3-estop": ({"robot_class": EstopWithout2004}, "SEQ-ESTOP"),
+    "TX-3.3.5-operation-mode": ({"robot_class": dropping(3080)}, "SEQ-OPERATION-MODE"),
+    "TX-3.3.7-voltage-fluctuation": ({"robot_class": dropping(3082)}, "SEQ-VOLTAGE-FLUCTUATION"),
+    "TX-3.3.10-standstill-fault": ({"robot_class": dropping(3085)}, "SEQ-STANDSTILL-FAULT"),
+    "TX-3.3.11-minor-error": ({"robot_class": dropping(3087)}, "SEQ-MINOR-ERROR"),
 }
 
 
