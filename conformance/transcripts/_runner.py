@@ -191,9 +191,11 @@ class TranscriptRunner:
             return
         if not verdict:
             raise _Failed(problem)
-        if silence is not None and not isinstance(silence, DeadlineExceeded):
+        if silence is not None and not isinstance(silence, DeadlineExceeded) and not step.closed:
             # The endpoint closed or reset the connection: the link's failure, never a verdict (the
             # transport's rule); only a silence on an open connection is put to the liveness probe.
+            # Where the step expects the close (a [3001] refusal, §3.1.1), what did not come before it
+            # is the verdict.
             raise silence
         if silence is not None or (step.closed and problem.startswith("the connection")):
             self._judge_silence(silence or DeadlineExceeded(problem, timeout=timeout))
