@@ -91,6 +91,31 @@ def build_parser() -> argparse.ArgumentParser:
     emulate.add_argument("--state-dir", type=Path, default=None, metavar="DIR")
     emulate.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
 
+    analyze = sub.add_parser("analyze", help="judge a pcap or pcapng capture offline (robot and client side)")
+    analyze.add_argument("capture", type=Path, metavar="CAPTURE", help="a .pcap or .pcapng file")
+    analyze.add_argument("--report-dir", type=Path, default=Path("conformance-report"), metavar="DIR")
+    analyze.add_argument(
+        "--control-port",
+        type=_port,
+        default=None,
+        metavar="N",
+        help="default 10000, else found in the capture",
+    )
+    analyze.add_argument(
+        "--monitor-port",
+        type=_port,
+        default=None,
+        metavar="N",
+        help="default 10001, else found in the capture",
+    )
+    analyze.add_argument(
+        "--judge",
+        choices=["auto", "robot", "client", "both"],
+        default="auto",
+        help="which side to judge (auto: both, only the robot in meca-conformance's own capture.pcap)",
+    )
+    analyze.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
+
     spec = sub.add_parser("spec", help="lint the YAML specs or print their coverage")
     spec_sub = spec.add_subparsers(dest="spec_command", parser_class=_Parser)
     for name, text in (("lint", "validate specs/ (schemas and cross-checks)"), ("coverage", "counts")):
@@ -125,6 +150,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             from conformance import engine
 
             return engine.run_main(args)
+        if args.command == "analyze":
+            from conformance.capture import analyze_main
+
+            return analyze_main(args)
     except KeyboardInterrupt:
         sys.stderr.write("meca-conformance: interrupted\n")
         return EXIT_USAGE
