@@ -18,6 +18,7 @@ from conformance.transcript import TranscriptEntry
 FIN = 0x01
 SYN = 0x02
 RST = 0x04
+PSH = 0x08
 ACK = 0x10
 _MOD = 1 << 32
 _HALF = 1 << 31
