@@ -351,36 +351,57 @@ class Analysis:
                 elif windows:
                     windows[-1][1].append(item)
             for frames, messages in windows:
-                replies = [m for m in messages if m.code not in background]
-                if len(frames) != 1 or not replies:
+                # A code some command of the window documents as its reply is that reply even when the
+                # robot may also send it on its own (a real-time [2200] to GetRtTargetJointPos).
+                answers = {code for frame in frames for code in self._documented_replies(frame)}
+                replies = [m for m in messages if m.code not in background or m.code in answers]
+                if not frames or not replies:
                     continue
-                frame = frames[0]
-                parsed = parse_command(frame.data.decode("ascii", errors="replace"))
-                command = parsed.command
-                if command is None or parsed.issues or command.silent:
+                if len(frames) == 1:
+                    pairs = [(frames[0], replies[0], messages)]
+                elif len(frames) == len(replies):
+                    # Several commands before any reply: the robot answers in the order received, so
+                    # the n-th reply is the n-th command's, when the counts agree exactly.
+                    pairs = [(frame, reply, [reply]) for frame, reply in zip(frames, replies, strict=True)]
+                else:
                     continue
-                spec = self.specs.commands.get(command.name)
-                if spec is None or spec.execution == "queued" or spec.open or "replies" in spec.open_keys:
-                    continue
-                if spec.replies_by_arg or spec.disruptive:
-                    continue
-                if any(
-                    isinstance(f, Deviation)
-                    for f in client_command_conforms(
-                        frame, self.specs.commands, self.specs.robot, self.sections, model
-                    )
-                ):
-                    continue
-                judged += 1
-                offline.exercised.add(spec.id)
-                if any(not reply_code_documented(spec, m, self.specs.codes) for m in messages):
-                    continue
-                driver.report(*reply_code_documented(spec, replies[0], self.specs.codes))
+                for frame, reply, candidates in pairs:
+                    spec = self._instantaneous(frame, model)
+                    if spec is None:
+                        if len(pairs) > 1:
+                            break  # a queued or unjudgeable command breaks the pairing of those after it
+                        continue
+                    judged += 1
+                    offline.exercised.add(spec.id)
+                    if any(not reply_code_documented(spec, m, self.specs.codes) for m in candidates):
+                        continue
+                    driver.report(*reply_code_documented(spec, reply, self.specs.codes))
         if not judged:
             return _CaseOutcome(
                 case, [], set(), skip="no instantaneous command could be paired with its reply"
             )
         return _CaseOutcome(case, offline.findings, offline.exercised)
+
+    def _documented_replies(self, frame: Any) -> tuple[int, ...]:
+        command = parse_command(frame.data.decode("ascii", errors="replace")).command
+        spec = None if command is None else self.specs.commands.get(command.name)
+        return () if spec is None else tuple(spec.replies or ())
+
+    def _instantaneous(self, frame: Any, model: str) -> Any:
+        """The spec of the instantaneous command ``frame`` holds, when its reply can be judged here."""
+        parsed = parse_command(frame.data.decode("ascii", errors="replace"))
+        command = parsed.command
+        if command is None or parsed.issues or command.silent:
+            return None
+        spec = self.specs.commands.get(command.name)
+        if spec is None or spec.execution == "queued" or spec.open or "replies" in spec.open_keys:
+            return None
+        if spec.replies_by_arg or spec.disruptive:
+            return None
+        found = client_command_conforms(frame, self.specs.commands, self.specs.robot, self.sections, model)
+        if any(isinstance(f, Deviation) for f in found):
+            return None  # wrong arity or range: the live cases know what the robot must answer to those
+        return spec
 
     def monitoring(self) -> _CaseOutcome:
         case = _case(
@@ -426,7 +447,9 @@ class Analysis:
         frames: dict[int, list[Any]] = {}
         for connection in self.connections:
             chunks = [(e.time, e.data) for e in connection.events if e.kind == "tx"]
-            if not chunks:
+            # What a client sends on the monitoring port is ignored by the robot (PROTO-MONITOR-COMMANDS,
+            # open): only control connections carry commands to judge.
+            if not chunks or self._channel(connection) != "control":
                 continue
             split = split_client_stream(chunks, connection.index + 1)
             if connection.mid_stream and split:

@@ -78,6 +78,15 @@ class CaptureBuilder:
         self.raw(tcp_frame(first[1], first[0], seqs[1], seqs[0] + 1, FIN | ACK))
         self.raw(tcp_frame(first[0], first[1], seqs[0] + 1, seqs[1] + 1, ACK))
 
+    def fin(self, c: Connection, from_client: bool) -> None:
+        """One side's FIN (a half close: the other side may go on sending)."""
+        if from_client:
+            self.raw(tcp_frame(c.client_port, c.server_port, c.client_seq, c.server_seq, FIN | ACK))
+            c.client_seq += 1
+        else:
+            self.raw(tcp_frame(c.server_port, c.client_port, c.server_seq, c.client_seq, FIN | ACK))
+            c.server_seq += 1
+
     def reset(self, c: Connection, by_client: bool = False) -> None:
         if by_client:
             self.raw(tcp_frame(c.client_port, c.server_port, c.client_seq, 0, RST))
