@@ -10,7 +10,10 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from mutants.mutants import WrongJointVelReplyCode
 
+from captures.pcapfile import CaptureBuilder
+from captures.recorder import RecordingForwarder
 from conformance.cli import main
 from conformance.emulator import EmulatorConfig, EmulatorThread
 from conformance.engine import Runner, RunOptions, Target, TransportChannelFactory
@@ -18,9 +21,6 @@ from conformance.engine._options import DEFAULT_EMULATOR_VELOCITY_PERCENT, Profi
 from conformance.reporting import write_pcap
 from conformance.spec import load_specs
 from conformance.suite import collect_cases
-from captures.pcapfile import CaptureBuilder
-from captures.recorder import RecordingForwarder
-from mutants.mutants import WrongJointVelReplyCode
 
 BANNER = b"[3000][Connected to MCS500 R1 v11.1.4]\x00"
 
@@ -71,8 +71,15 @@ def run_suite_capture(path: Path, patterns: tuple[str, ...], **config: Any) -> P
     return path
 
 
-CLEAN_CASES = ("CMD-GetJointVel", "CMD-SetJointVel", "PROTO-BANNER", "PROTO-CONTROL-SECOND-REFUSED",
-               "MON-TIMESTAMP-MONOTONIC", "MON-END-OF-CYCLE", "CMD-MoveJoints")  # fmt: skip
+CLEAN_CASES = (
+    "CMD-GetJointVel",
+    "CMD-SetJointVel",
+    "PROTO-BANNER",
+    "PROTO-CONTROL-SECOND-REFUSED",
+    "MON-TIMESTAMP-MONOTONIC",
+    "MON-END-OF-CYCLE",
+    "CMD-MoveJoints",
+)
 
 
 def test_the_capture_of_a_clean_emulator_run_analyzes_with_exit_0_and_no_robot_deviation(
@@ -109,8 +116,11 @@ def test_the_vendor_client_recorded_against_the_emulator_has_no_client_side_devi
 ) -> None:
     with RecordingForwarder([emulator.control_port]) as forwarder:
         robot = mdr.Robot()
-        robot.Connect(address=f"127.0.0.1:{forwarder.ports[emulator.control_port]}", timeout=5,
-                      disconnect_on_exception=False)  # fmt: skip
+        robot.Connect(
+            address=f"127.0.0.1:{forwarder.ports[emulator.control_port]}",
+            timeout=5,
+            disconnect_on_exception=False,
+        )
         try:
             robot.ActivateRobot()
             robot.WaitActivated(timeout=5)
@@ -251,11 +261,9 @@ def _truncated(path: Path) -> Path:
 
 def _udp_only(path: Path) -> Path:
     builder = CaptureBuilder()
-    frame = bytearray(builder_frame := b"\x00" * 12 + b"\x08\x00" + bytes(20) + bytes(8))
-    frame[14] = 0x45
-    frame[14 + 9] = 17  # UDP
-    assert builder_frame
-    builder.raw(bytes(frame))
+    ip = bytearray(28)
+    ip[0], ip[9] = 0x45, 17  # IPv4, UDP
+    builder.raw(b"\x00" * 12 + b"\x08\x00" + bytes(ip))
     return builder.write(path)
 
 
@@ -266,7 +274,7 @@ def _udp_only(path: Path) -> Path:
         (_truncated, "truncated"),
         (_udp_only, "no TCP packet"),
         (lambda path: path, "no such file"),
-    ],  # fmt: skip
+    ],
 )
 def test_malformed_input_exits_2_with_one_line_and_a_report(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], make: Any, says: str

@@ -35,8 +35,12 @@ def test_a_stream_is_the_bytes_in_sequence_order() -> None:
 
 
 def test_retransmitted_bytes_are_kept_once() -> None:
-    segments = [*handshake(), data(1, 901, b"[3000][hi]\x00"), data(2, 901, b"[3000][hi]\x00"),
-                data(3, 907, b"[hi]\x00[2007][0]\x00")]  # fmt: skip
+    segments = [
+        *handshake(),
+        data(1, 901, b"[3000][hi]\x00"),
+        data(2, 901, b"[3000][hi]\x00"),
+        data(3, 907, b"[hi]\x00[2007][0]\x00"),
+    ]
     (connection,) = reassemble(segments, [10000])
     assert connection.data(from_client=False) == b"[3000][hi]\x00[2007][0]\x00"
     assert connection.retransmitted_bytes == 11 + 5
@@ -56,8 +60,13 @@ def test_a_capture_that_starts_mid_stream_starts_at_the_first_segment_seen() -> 
 
 
 def test_two_connections_in_sequence_on_the_same_ports_are_two_connections() -> None:
-    first = [*handshake(0), data(1, 901, b"[3000][a]\x00"), Segment(2, CLIENT, SERVER, 101, FIN | ACK),
-             Segment(2, SERVER, CLIENT, 911, FIN | ACK), Segment(2, CLIENT, SERVER, 102, ACK)]  # fmt: skip
+    first = [
+        *handshake(0),
+        data(1, 901, b"[3000][a]\x00"),
+        Segment(2, CLIENT, SERVER, 101, FIN | ACK),
+        Segment(2, SERVER, CLIENT, 911, FIN | ACK),
+        Segment(2, CLIENT, SERVER, 102, ACK),
+    ]
     second = [*handshake(3, isn=7000, server_isn=8000), data(4, 8001, b"[3000][b]\x00")]
     connections = reassemble(first + second, [10000])
     assert [c.data(from_client=False) for c in connections] == [b"[3000][a]\x00", b"[3000][b]\x00"]
