@@ -179,8 +179,10 @@ def test_a_misbehaving_client_exits_1_with_each_of_its_violations(
         time.sleep(0.1)
         first.sendall(b"\x00ActivateRobot()\x00")
         _read_message(first, b"[2000]")
-        first.sendall(b"MoveJoints(0,100,0,0)\x00")  # joint 2 within range, joint limit fault? no: fine
-        first.sendall(b"MoveJoints(0,0,0,0)\x00")
+        first.sendall(b"MoveJoints(200,0,0,0)\x00")  # joint 1 beyond +140°: [1007], error mode
+        _read_message(first, b"[1007]")
+        first.sendall(b"MoveJoints(0,0,0,0)\x00")  # in error mode, without ResetError
+        _read_message(first, b"[1011]")
         second = socket.create_connection(("127.0.0.1", port))  # a second control connection
         _read_message(second, b"[3001]")
         try:
@@ -201,6 +203,7 @@ def test_a_misbehaving_client_exits_1_with_each_of_its_violations(
     assert ("client/commands", "PROTO-TERMINATOR-NUL") in found  # CR only
     assert ("client/session", "PROTO-CONTROL-SINGLE") in found
     assert ("client/session", "PROTO-CONTROL-SECOND-REFUSED") in found  # went on after [3001]
+    assert ("client/session", "PROTO-ERROR-MODE-RESET") in found
 
 
 def _session(builder: CaptureBuilder, control: int = 10000) -> None:
