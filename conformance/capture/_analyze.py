@@ -143,7 +143,9 @@ class Analysis:
         self.control_port = control_port
         self.monitor_port = monitor_port
         channels = {control_port: "control", monitor_port: "monitor"}
-        self.entries = transcript_of(connections, channels)
+        self._gaps: set[int] = set()
+        self.entries = transcript_of(connections, channels, self._gaps)
+        self._observed: dict[int, list[tuple[float, RobotMessage]]] = {}
         self.by_index = {connection.index + 1: connection for connection in connections}
         self._selection = None if checks is None else select_checks(checks)
         self.sections = {rid: getattr(req, "section", "") for rid, req in specs.requirements.items()}
@@ -159,10 +161,17 @@ class Analysis:
         return "control" if connection.server[1] == self.control_port else "monitor"
 
     def _messages(self, connection: TcpConnection) -> list[RobotMessage]:
-        received = [(e.time, e.data) for e in connection.events if e.kind == "rx"]
-        return [
-            o.message for o in observe_stream(received, self._channel(connection)) if o.message is not None
-        ]
+        return [message for _time, message in self._timed_messages(connection)]
+
+    def _timed_messages(self, connection: TcpConnection) -> list[tuple[float, RobotMessage]]:
+        """The robot's messages on ``connection`` with their arrival times, parsed once for every check."""
+        cached = self._observed.get(connection.index)
+        if cached is None:
+            received = [(e.time, e.data) for e in connection.events if e.kind == "rx"]
+            observed = observe_stream(received, self._channel(connection))
+            cached = [(o.time, o.message) for o in observed if o.message is not None]
+            self._observed[connection.index] = cached
+        return cached
 
     def _timed(self, function: Callable[[], _CaseOutcome]) -> _CaseOutcome:
         start = time.monotonic()
@@ -206,10 +215,7 @@ class Analysis:
         result: list[TranscriptEntry] = []
         resync: set[int] = {c.index + 1 for c in self.connections if c.mid_stream}
         for entry in self.entries:
-            connection = self.by_index[entry.connection]
-            gap = entry.direction == "rx" and any(
-                e.gap_before and e.time == entry.time and e.data == entry.data for e in connection.events
-            )
+            gap = id(entry) in self._gaps
             if entry.direction == "rx" and (entry.connection in resync or gap):
                 cut = entry.data.find(b"\x00")
                 if cut < 0:
@@ -498,7 +504,8 @@ class Analysis:
             return _CaseOutcome(case, [], set(), skip="the capture holds no byte sent by the client")
         if not self._enabled("client_session_conforms"):
             return _CaseOutcome(case, [], set(), skip="check client_session_conforms not selected")
-        timeline = timeline_of(self.entries, frames)
+        parsed = {c.index + 1: self._timed_messages(c) for c in self.connections}
+        timeline = timeline_of(self.entries, frames, parsed)
         findings = client_session_conforms(
             timeline, self.specs.commands, self.specs.codes, self.sections, ASYNCHRONOUS_CODES
         )

@@ -252,9 +252,15 @@ def reassemble(segments: Iterable[Segment], server_ports: Iterable[int]) -> list
     return reassembler.finish()
 
 
-def transcript_of(connections: Iterable[TcpConnection], channels: Mapping[int, str]) -> list[TranscriptEntry]:
-    """The connections as one transcript, in time order (``channels``: server port → channel name)."""
+def transcript_of(
+    connections: Iterable[TcpConnection], channels: Mapping[int, str], gaps: set[int] | None = None
+) -> list[TranscriptEntry]:
+    """The connections as one transcript, in time order (``channels``: server port → channel name).
+
+    ``gaps``, when given, receives the ``id()`` of every entry whose data follows bytes the capture lost.
+    """
     entries: list[TranscriptEntry] = []
+    marked: list[TranscriptEntry] = []
     for connection in connections:
         channel = channels.get(connection.server[1], str(connection.server[1]))
         for event in connection.events:
@@ -269,5 +275,9 @@ def transcript_of(connections: Iterable[TcpConnection], channels: Mapping[int, s
                     connection.client[1],
                 )
             )
+            if event.gap_before:
+                marked.append(entries[-1])
+    if gaps is not None:
+        gaps.update(id(entry) for entry in marked)
     entries.sort(key=lambda entry: entry.time)  # stable: one connection's order is kept
     return entries

@@ -271,9 +271,15 @@ class TimelineItem:
 
 
 def timeline_of(
-    entries: Sequence[TranscriptEntry], frames: Mapping[int, list[ClientFrame]]
+    entries: Sequence[TranscriptEntry],
+    frames: Mapping[int, list[ClientFrame]],
+    messages: Mapping[int, Sequence[tuple[float, RobotMessage]]] | None = None,
 ) -> list[TimelineItem]:
-    """Robot messages and connection events of ``entries`` merged with the client ``frames`` by time."""
+    """Robot messages and connection events of ``entries`` merged with the client ``frames`` by time.
+
+    ``messages`` (connection → (time, message)), when given, are the connections' messages already
+    parsed; otherwise they are read from the entries' received bytes.
+    """
     from conformance.checks._observed import observe_stream
 
     items: list[TimelineItem] = []
@@ -284,12 +290,17 @@ def timeline_of(
             items.append(TimelineItem(entry.time, entry.connection, entry.channel, entry.direction))
     for connection, group in by_connection.items():
         channel = group[0].channel
-        received = [(e.time, e.data) for e in group if e.direction == "rx"]
-        for observed in observe_stream(received, channel):
-            message = observed.message
+        if messages is not None and connection in messages:
+            decoded = list(messages[connection])
+        else:
+            received = [(e.time, e.data) for e in group if e.direction == "rx"]
+            decoded = [
+                (o.time, o.message) for o in observe_stream(received, channel) if o.message is not None
+            ]
+        for when, message in decoded:
             # The monitoring port matters here only for the robot's state ([2007], MON-STATE-ON-CHANGE).
-            if message is not None and (channel == "control" or message.code == 2007):
-                items.append(TimelineItem(observed.time, connection, channel, "message", message=message))
+            if channel == "control" or message.code == 2007:
+                items.append(TimelineItem(when, connection, channel, "message", message=message))
     for connection, connection_frames in frames.items():
         channel = by_connection[connection][0].channel if connection in by_connection else "control"
         for frame in connection_frames:

@@ -75,16 +75,22 @@ class CodeSpec:
     notes: str | None = None
 
     def payload_spec(self) -> PayloadSpec:
-        """The payload as the protocol codec decodes it."""
+        """The payload as the protocol codec decodes it (built once: a capture judges it per message)."""
+        cached = self.__dict__.get("_payload_spec")
+        if cached is not None:
+            return cached  # type: ignore[no-any-return]
         if self.payload.text is not None:
-            return PayloadSpec.descriptive(self.payload.text)
-        return PayloadSpec(
-            fields=self.payload.fields,
-            types=tuple(FieldType(name) for name in self.payload.types),
-            repeat=self.payload.repeat,
-            min_count=self.payload.min_count,
-            values=dict(self.payload.values),
-        )
+            built = PayloadSpec.descriptive(self.payload.text)
+        else:
+            built = PayloadSpec(
+                fields=self.payload.fields,
+                types=tuple(FieldType(name) for name in self.payload.types),
+                repeat=self.payload.repeat,
+                min_count=self.payload.min_count,
+                values=dict(self.payload.values),
+            )
+        self.__dict__["_payload_spec"] = built  # not a field: equality and hashing ignore it
+        return built
 
     @property
     def is_error(self) -> bool:
