@@ -45,8 +45,14 @@ class CaptureStats:
     format: str = ""
 
 
+_IP_TEXT: dict[bytes, str] = {}
+
+
 def _ip_text(raw: bytes) -> str:
-    return str(ipaddress.ip_address(raw))
+    text = _IP_TEXT.get(raw)
+    if text is None:
+        text = _IP_TEXT.setdefault(raw, str(ipaddress.ip_address(raw)))
+    return text
 
 
 def _decode(frame: bytes, linktype: int, when: float, stats: CaptureStats) -> Segment | None:
