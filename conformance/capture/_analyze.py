@@ -12,6 +12,8 @@ The report directory is the one ``run`` writes; the exit code is ``run``'s.
 from __future__ import annotations
 
 import argparse
+import os
+import pickle
 import re
 import shutil
 import sys
@@ -48,7 +50,7 @@ from conformance.checks._client import (
 )
 from conformance.engine import Case, CaseResult, Outcome, RunOptions, RunRecord, Target
 from conformance.engine._runner import _VERSION
-from conformance.protocol import RobotMessage, parse_command
+from conformance.protocol import RobotMessage, parse_command, parse_message
 from conformance.transcript import Recorder, TranscriptEntry
 
 if TYPE_CHECKING:
@@ -167,9 +169,19 @@ class Analysis:
         """The robot's messages on ``connection`` with their arrival times, parsed once for every check."""
         cached = self._observed.get(connection.index)
         if cached is None:
-            received = [(e.time, e.data) for e in connection.events if e.kind == "rx"]
-            observed = observe_stream(received, self._channel(connection))
-            cached = [(o.time, o.message) for o in observed if o.message is not None]
+            # observe_stream's framing without its per-message objects (a long monitoring capture
+            # has hundreds of thousands): robot messages end with NUL only (§3.2.3 note).
+            cached = []
+            pending = b""
+            for event in connection.events:
+                if event.kind != "rx":
+                    continue
+                frames = (pending + event.data).split(b"\x00")
+                pending = frames.pop()
+                for frame in frames:
+                    message = parse_message(frame).message
+                    if message is not None:
+                        cached.append((event.time, message))
             self._observed[connection.index] = cached
         return cached
 
@@ -180,10 +192,8 @@ class Analysis:
         return outcome
 
     # ----------------------------------------------------------------- robot side
-    def robot_messages(self) -> _CaseOutcome:
-        from conformance.suite._driver import Driver
-        from conformance.suite._message_cases import judge_transcript
-
+    def robot_messages_case(self) -> _CaseOutcome:
+        """The case of :meth:`robot_messages`, without findings yet."""
         case = _case(
             self.specs,
             "PROTO-MESSAGE-FORMAT",
@@ -199,17 +209,25 @@ class Analysis:
             ],
             ["code"],
         )
-        offline = _Offline(
-            self.specs, SimpleNamespace(checks=None if self._selection is None else list(self._selection))
-        )
+        return _CaseOutcome(case, [], set())
+
+    def robot_messages(self) -> _CaseOutcome:
+        from conformance.suite._driver import Driver
+        from conformance.suite._message_cases import judge_transcript
+
+        outcome = self.robot_messages_case()
+        if not any(e.direction == "rx" for e in self.entries):
+            outcome.skip = "the capture holds no byte sent by the robot"
+            return outcome
+        selection = None if self._selection is None else list(self._selection)
+        offline = _Offline(self.specs, SimpleNamespace(checks=selection))
         driver = Driver(cast(Any, offline))
         # A connection the capture joined mid-stream, or with bytes it lost, starts with part of a
         # frame: only the messages after the first NUL are the robot's whole messages.
         codes = judge_transcript(driver, self._whole_frames_only())
         offline.exercise(*(self.specs.codes[code].id for code in codes if code in self.specs.codes))
-        if not any(e.direction == "rx" for e in self.entries):
-            return _CaseOutcome(case, [], set(), skip="the capture holds no byte sent by the robot")
-        return _CaseOutcome(case, offline.findings, offline.exercised)
+        outcome.findings, outcome.exercised = offline.findings, offline.exercised
+        return outcome
 
     def _whole_frames_only(self) -> list[TranscriptEntry]:
         result: list[TranscriptEntry] = []
@@ -612,14 +630,20 @@ def analyze_main(args: argparse.Namespace, out: TextIO | None = None, err: TextI
     record = RunRecord(specs, target, RunOptions(), recorder)
     outcomes: list[_CaseOutcome] = []
     if "robot" in sides:
-        for step in (
-            analysis.robot_messages,
-            analysis.banners,
-            analysis.second_control,
-            analysis.replies,
-            analysis.monitoring,
-        ):
+        # The per-message pass is most of the time on a long capture: on a multi-core machine it runs in
+        # a forked child while this process does the rest (only for big captures, so a test's threads
+        # are never forked).
+        background = (
+            _Forked(analysis.robot_messages, analysis.robot_messages_case)
+            if len(analysis.entries) >= FORK_ABOVE
+            else None
+        )
+        if background is None:
+            outcomes.append(analysis._timed(analysis.robot_messages))
+        for step in (analysis.banners, analysis.second_control, analysis.replies, analysis.monitoring):
             outcomes.append(analysis._timed(step))
+        if background is not None:
+            outcomes.insert(0, background.result(analysis))
     if "client" in sides:
         frames = analysis.client_frames()
         outcomes.append(analysis._timed(lambda: analysis.client_commands(frames)))
@@ -674,6 +698,52 @@ def infer_ports(segments: Sequence[Segment], control: int | None, monitor: int |
         best = max(others, key=lambda p: (score[p][1] - score[p][2], -p), default=wanted_monitor)
         monitor = best if score.get(best, [0, 0])[1] else wanted_monitor
     return control, monitor
+
+
+#: Transcript entries above which the per-message pass runs in a forked child (when there is a core for it).
+FORK_ABOVE = 50_000
+
+
+class _Forked:
+    """``step`` run in a forked child; :meth:`result` collects it (or runs it here if the child failed)."""
+
+    def __init__(self, step: Callable[[], _CaseOutcome], blank: Callable[[], _CaseOutcome]) -> None:
+        self.step, self.blank = step, blank
+        self.pid: int | None = None
+        self.started = time.monotonic()
+        if not hasattr(os, "fork") or (os.cpu_count() or 1) < 2:
+            return
+        import conformance.suite._message_cases  # noqa: F401  # imported here: no import lock in the child
+
+        read, write = os.pipe()
+        pid = os.fork()
+        if pid == 0:  # the child: judge, send the findings, leave without running any cleanup
+            status = 0
+            try:
+                os.close(read)
+                outcome = step()
+                payload = pickle.dumps((outcome.findings, outcome.exercised, outcome.skip))
+                with os.fdopen(write, "wb") as pipe:
+                    pipe.write(payload)
+            except BaseException:
+                status = 1
+            os._exit(status)
+        os.close(write)
+        self.pid, self.read = pid, read
+
+    def result(self, analysis: Analysis) -> _CaseOutcome:
+        if self.pid is None:
+            return analysis._timed(self.step)
+        with os.fdopen(self.read, "rb") as pipe:
+            payload = pipe.read()
+        _pid, status = os.waitpid(self.pid, 0)
+        if status != 0 or not payload:
+            return analysis._timed(self.step)  # the child failed: judge here (same verdicts, slower)
+        findings, exercised, skip = pickle.loads(payload)
+        outcome = self.blank()
+        outcome.findings, outcome.exercised, outcome.skip = findings, exercised, skip
+        outcome.duration_s = time.monotonic() - self.started
+        return outcome
 
 
 def _sides(judge: str, stats: CaptureStats) -> set[str]:

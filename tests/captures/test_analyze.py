@@ -289,3 +289,19 @@ def test_malformed_input_exits_2_with_one_line_and_a_report(
     assert len(err.strip().splitlines()) == 1 and says in err and "Traceback" not in err
     assert says in report["error"]
     assert (tmp_path / "out" / "junit.xml").exists()
+
+
+def test_a_big_capture_judged_in_a_forked_child_gets_the_same_verdicts(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from conformance.capture import _analyze
+
+    builder = CaptureBuilder()
+    c = builder.open(40000, 10001)
+    builder.send(c, False, BANNER + b"[2230][1000]\x00[2026][2000,1.0000000001,0,0,0]\x00[2230][2000]\x00")
+    capture = builder.write(tmp_path / "ten-decimals.pcap")
+    here_code, here = analyze(capture, tmp_path / "here")
+    monkeypatch.setattr(_analyze, "FORK_ABOVE", 0)
+    forked_code, forked = analyze(capture, tmp_path / "forked")
+    assert here_code == forked_code == 1
+    assert deviations(here) == deviations(forked) != []
