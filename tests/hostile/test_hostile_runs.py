@@ -28,7 +28,7 @@ from conformance.reporting._json import report_schema
 from hostile.endpoints import HOSTILE_ENDPOINTS, HostileEndpoint, ResetMidRun
 
 REPO = Path(__file__).resolve().parents[2]
-BOUND_S = 25.0
+BOUND_S = 15.0
 #: What the run may take beyond its bound: closing the last case, writing the reports.
 MARGIN_S = 10.0
 #: The hard limit of the subprocess: far above bound + margin, so a hang is a test failure, not a stall.
