@@ -194,19 +194,13 @@ class Analysis:
     # ----------------------------------------------------------------- robot side
     def robot_messages_case(self) -> _CaseOutcome:
         """The case of :meth:`robot_messages`, without findings yet."""
+        from conformance.suite._message_cases import MESSAGE_PASS_REQUIREMENTS
+
         case = _case(
             self.specs,
             "PROTO-MESSAGE-FORMAT",
             "Every message the robot sent: grammar, framing, blanks, payload and port",
-            [
-                "PROTO-MESSAGE-FORMAT",
-                "PROTO-ASCII",
-                "PROTO-MESSAGE-NUL",
-                "PROTO-NUMBER-FORMAT",
-                "PROTO-MONITOR-NO-BLANKS",
-                "PROTO-CONTROL-BLANKS",
-                "PROTO-CODE-ONLY",
-            ],
+            ["PROTO-MESSAGE-FORMAT", *MESSAGE_PASS_REQUIREMENTS],
             ["code"],
         )
         return _CaseOutcome(case, [], set())

@@ -14,6 +14,7 @@ from conformance.engine._guard import MotionGuard
 from conformance.engine._memory import Blocker, RunMemory
 from conformance.engine._options import RunOptions, Target
 from conformance.engine._waits import WAIT_SECONDS, Wait
+from conformance.engine._wording import requirement_section, shown_message
 from conformance.transcript import Recorder
 from conformance.transport import LinkError
 
@@ -121,7 +122,7 @@ class ControlSession:
                 pass
             else:
                 self.memory.failed_probes = 0
-                return f"it answered GetStatusRobot() on the control connection ({_shown(answer)})"
+                return f"it answered GetStatusRobot() on the control connection ({shown_message(answer)})"
         self.drop()
         try:
             fresh = self._factory.open_control(self._recorder, self._guard.fork(), timeout, False)
@@ -136,7 +137,7 @@ class ControlSession:
         finally:
             _close_quietly(fresh)
         self.memory.failed_probes = 0
-        return f"a new control connection got {_shown(first)}"
+        return f"a new control connection got {shown_message(first)}"
 
     def drop(self) -> None:
         """Close the session (if any); the next use reconnects."""
@@ -144,16 +145,6 @@ class ControlSession:
             channel, self._channel = self._channel, None
         if channel is not None:
             _close_quietly(channel)
-
-
-def _shown(received: Any) -> str:
-    """A received message as the report shows it: ``[2007][0,0,…]`` (cut short), or its raw bytes."""
-    code, body = getattr(received, "code", None), getattr(received, "body", None)
-    if isinstance(code, int):
-        text = f"[{code:04d}][{body}]"
-    else:
-        text = repr(getattr(received, "raw", b""))
-    return text if len(text) <= 80 else text[:77] + "..."
 
 
 def _banner_code(channel: Any) -> int | None:
@@ -177,11 +168,6 @@ def _lost(channel: Any) -> bool:
 _OUT_OF_TIME_S = 0.02
 #: The set-up goal of every case that needs a monitoring connection.
 MONITOR_PORT_GOAL = "monitoring-port"
-
-
-def _section(specs: Any, requirement: str) -> str:
-    found = getattr(specs, "requirements", {}).get(requirement)
-    return str(getattr(found, "section", "")) if found is not None else ""
 
 
 class CaseContext:
@@ -362,7 +348,7 @@ class CaseContext:
             "monitor-port",
             Deviation(
                 "PROTO-MONITOR-PORT",
-                _section(self.specs, "PROTO-MONITOR-PORT"),
+                requirement_section(self.specs, "PROTO-MONITOR-PORT"),
                 f"a connection to the monitoring port {self.target.monitor_port}",
                 f"{error}; yet the endpoint is alive: {alive}",
                 "the monitoring port refuses connections while the control port answers",

@@ -30,6 +30,7 @@ from conformance.engine._runner import (
     signal_name,
 )
 from conformance.engine._select import SelectionError, select_cases
+from conformance.engine._wording import printable
 
 if TYPE_CHECKING:
     from conformance.spec import SpecSet
@@ -258,10 +259,6 @@ def _sigterm_interrupts() -> Iterator[None]:
         signal.signal(signal.SIGTERM, previous)
 
 
-def _printable(text: str) -> str:
-    return "".join(ch if ch.isprintable() else f"\\x{ord(ch):02x}" for ch in text)
-
-
 @contextlib.contextmanager
 def bundled_emulator(**config: Any) -> Iterator[Target]:
     """The reference emulator on free loopback ports, as the run's target (``run`` without --target, the
@@ -334,7 +331,7 @@ def _live_run(
                     err.write(f"{PROG}: error: {record.error}\n")
                 else:
                     for warning in target.warnings:  # said once, before the first case
-                        err.write(f"{PROG}: warning: {_printable(warning)}\n")
+                        err.write(f"{PROG}: warning: {printable(warning)}\n")
                     runner.listeners.append(ConsoleProgress(err))
                 runner.run(cases, record)
         except KeyboardInterrupt as stop:

@@ -39,6 +39,7 @@ from conformance.engine._guard import MotionGuard, motion_command_names
 from conformance.engine._memory import RunMemory
 from conformance.engine._options import RunOptions, Target
 from conformance.engine._waits import WAIT_SECONDS, Wait
+from conformance.engine._wording import requirement_section
 from conformance.transcript import Recorder
 from conformance.transport import DeadlineExceeded, LinkError
 
@@ -416,11 +417,10 @@ class Runner:
             reason = f"{_error_reason(silence)}; the endpoint did not answer the liveness probe either"
             return self._result(case, Outcome.ERROR, started, mark, context, reason, detail)
         requirement = silence.requirement or (case.requirements[0] if case.requirements else case.id)
-        found = getattr(self.specs, "requirements", {}).get(requirement)
         context.report(
             Deviation(
                 requirement,
-                str(getattr(found, "section", case.section)),
+                requirement_section(self.specs, requirement, case.section),
                 f"{silence.awaited} within {silence.timeout:g} s",
                 f"nothing came; the endpoint is alive: {alive}",
                 f"expected {silence.awaited} within {silence.timeout:g} s; nothing came; the endpoint "

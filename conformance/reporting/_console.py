@@ -7,15 +7,9 @@ from pathlib import Path
 from typing import TextIO
 
 from conformance.engine import Case, CaseResult, Outcome, RunRecord
+from conformance.engine._wording import printable
 
 _WIDTH = 110
-#: Terminal control characters an endpoint's text may carry (ANSI escapes, bells): never printed raw.
-_CONTROL = {code: f"\\x{code:02x}" for code in [*range(0x00, 0x20), 0x7F] if code not in (0x0A,)}
-
-
-def _printable(text: str) -> str:
-    """``text`` with every control character escaped, so an endpoint cannot drive the terminal."""
-    return text.translate(_CONTROL)
 
 
 class ConsoleProgress:
@@ -45,7 +39,7 @@ class ConsoleProgress:
             self.stream.flush()
 
     def _line(self, text: str, *, final: bool) -> None:
-        text = _printable(text)
+        text = printable(text)
         if self.live:
             self.stream.write("\r\x1b[K" + text[:_WIDTH] + ("\n" if final else ""))
         else:
@@ -66,9 +60,9 @@ def summary_text(record: RunRecord, report_dir: Path | None = None) -> str:
         f"meca-conformance: {len(record.results)} cases against {target} in {record.duration_s:.1f} s"
     )
     if record.target.banner:
-        lines.append(f"banner: {_printable(record.target.banner)}")
+        lines.append(f"banner: {printable(record.target.banner)}")
     for warning in record.target.warnings:
-        lines.append(f"warning: {_printable(warning)}")
+        lines.append(f"warning: {printable(warning)}")
     widths = [20, 6]
     lines.append(_row(["outcome", "cases"], widths))
     lines.append(_row(["-" * 20, "-" * 6], widths))
@@ -117,7 +111,7 @@ def summary_text(record: RunRecord, report_dir: Path | None = None) -> str:
     if report_dir is not None:
         lines.append("")
         lines.append(f"report: {report_dir}/report.json, junit.xml, capture.pcap")
-    return _printable("\n".join(lines)) + "\n"
+    return printable("\n".join(lines)) + "\n"
 
 
 def print_summary(record: RunRecord, stream: TextIO, report_dir: Path | None = None) -> None:

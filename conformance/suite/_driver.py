@@ -25,7 +25,9 @@ from conformance.checks import (
     values_of,
 )
 from conformance.engine import WAIT_SECONDS, BarrierMode, SuiteError, Wait
+from conformance.engine._wording import shown_message
 from conformance.protocol import RobotMessage
+from conformance.suite._cases import section_of
 from conformance.transcript import TranscriptEntry
 from conformance.transport import DeadlineExceeded, ReceivedMessage
 
@@ -114,13 +116,6 @@ def pick_reply(
         ):
             return received
     return None
-
-
-def _shown(received: ReceivedMessage) -> str:
-    if received.message is None:
-        return repr(received.raw[:60])
-    text = f"[{received.message.code:04d}][{received.message.body}]"
-    return text if len(text) <= 80 else text[:77] + "..."
 
 
 def _status_text(values: dict[str, int]) -> str:
@@ -429,7 +424,7 @@ class Driver:
             STATUS_GOAL,
             "CMD-GetStatusRobot",
             "a [2007] reply to GetStatusRobot() with the status fields (§3.2.2)",
-            _shown(exchange.reply) if exchange.reply is not None else "no reply",
+            shown_message(exchange.reply) if exchange.reply is not None else "no reply",
         )
 
     def status_message(self) -> RobotMessage | None:
@@ -452,17 +447,13 @@ class Driver:
             f"setup-failed:{goal}",
             Deviation(
                 requirement,
-                self._section(requirement),
+                section_of(self.specs, requirement),
                 expected,
                 observed,
                 f"the set-up shared by many cases could not reach '{goal}' on this endpoint",
             ),
         )
         self.ctx.block(goal, requirement, f"expected {expected}; observed {observed}")
-
-    def _section(self, requirement: str) -> str:
-        found = self.specs.requirements.get(requirement)
-        return found.section if found is not None else ""
 
     def _setup_step(
         self,
@@ -502,7 +493,7 @@ class Driver:
             self.ctx.memory.first_time(silent_before)
         values = self.status()
         expected = "/".join(f"[{code}]" for code in sorted(success))
-        observed = "nothing" if reply is None else _shown(reply)
+        observed = "nothing" if reply is None else shown_message(reply)
         if not reached(values):
             if reply is not None and command is not None and reply.code in command.errors:
                 # A documented refusal: the state before did not allow the command (a fault that
@@ -517,7 +508,7 @@ class Driver:
                 f"setup-reply:{requirement}",
                 Deviation(
                     requirement,
-                    self._section(requirement),
+                    section_of(self.specs, requirement),
                     f"{expected} in reply to {text}",
                     f"{observed} (the robot reached '{goal}' all the same)",
                     f"{text} during a set-up was not answered as documented",

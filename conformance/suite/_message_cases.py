@@ -152,6 +152,19 @@ def judge_transcript(driver: Driver, entries: Iterable[TranscriptEntry]) -> set[
     return observed_codes
 
 
+#: The rules the pass over every message judges besides PROTO-MESSAGE-FORMAT itself (the same pass
+#: judges blanks on the control port and descriptive texts, so those rules are exercised here too);
+#: ``analyze`` runs the same pass on a capture.
+MESSAGE_PASS_REQUIREMENTS = (
+    "PROTO-ASCII",
+    "PROTO-MESSAGE-NUL",
+    "PROTO-NUMBER-FORMAT",
+    "PROTO-MONITOR-NO-BLANKS",
+    "PROTO-CONTROL-BLANKS",
+    "PROTO-CODE-ONLY",
+)
+
+
 def all_messages_case(specs: SpecSet) -> Case:
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -165,14 +178,7 @@ def all_messages_case(specs: SpecSet) -> Case:
         run,
         # The same pass judges blanks on the control port (open: noted) and descriptive texts (only the
         # code is stable, §3.2: a changed text is noted), so those rules are exercised here too.
-        requirements=[
-            "PROTO-ASCII",
-            "PROTO-MESSAGE-NUL",
-            "PROTO-NUMBER-FORMAT",
-            "PROTO-MONITOR-NO-BLANKS",
-            "PROTO-CONTROL-BLANKS",
-            "PROTO-CODE-ONLY",
-        ],
+        requirements=list(MESSAGE_PASS_REQUIREMENTS),
         markers=["code"],
         budget_s=60.0,
     )

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 from conformance.checks import Deviation
 from conformance.engine import CaseDeadlineExceeded, SuiteError, Wait
+from conformance.engine._wording import requirement_section
 from conformance.transcripts._match import MatchResult, describe_window, match_items
 from conformance.transcripts._model import (
     Close,
@@ -151,10 +152,6 @@ class TranscriptRunner:
                     return missing.requirement
         return step.requirement or self.transcript.requirements[0]
 
-    def _section(self, requirement: str) -> str:
-        found = self.ctx.specs.requirements.get(requirement)
-        return found.section if found is not None else self.transcript.section
-
     def _expect(self, step: Expect, verdict: bool) -> None:
         channel = self._channel(step.on)
         self.sent.discard(step.on)
@@ -204,7 +201,7 @@ class TranscriptRunner:
         self.ctx.report(
             Deviation(
                 requirement,
-                self._section(requirement),
+                requirement_section(self.ctx.specs, requirement, self.transcript.section),
                 f"{step.describe()} {where} within {timeout:g} s",
                 describe_window(window) + (f" ({silence})" if silence is not None else ""),
                 f"transcript {self.transcript.id}: {problem}",
