@@ -869,7 +869,10 @@ class Robot(RobotCore):
         self.reply(2554, f"{name},{json.dumps(value, separators=(',', ':'))}")
 
     def cmd_ListVariables(self, inv: Invocation) -> None:
-        """VAR › ListVariables (p. 350): [2550][var1,var2,…]."""
+        """VAR › ListVariables (p. 350): [2550][var1,var2,…], or [1550][errorMsg] when listing fails (the
+        ``variable-store-fault`` stimulus stands in for the failure, whose causes the page does not name)."""
+        if self.variable_store_failed:
+            raise CommandRefused(1550, "Variable storage is not readable.")
         self.reply(2550, ",".join(sorted(self._variables())))
 
     # ----------------------------------------------------------------------------------------------
@@ -1427,6 +1430,10 @@ class Robot(RobotCore):
     def stimulus_tool_firmware_outdated(self, outdated: bool) -> None:
         """Table 1 [3039]: the external tool's firmware must be updated; ActivateRobot fails meanwhile."""
         self.tool_firmware_outdated = outdated
+
+    def stimulus_variable_store_fault(self, failed: bool) -> None:
+        """Table 1 [1550]: the variable store cannot be read; ListVariables fails meanwhile."""
+        self.variable_store_failed = failed
 
     def stimulus_firmware_upgrade(self, upgrading: bool) -> None:
         """Table 1 [3002]: while a firmware upgrade is in progress new control connections are refused."""

@@ -319,6 +319,7 @@ class RobotCore:
         self.firmware_upgrading = False  # Table 1 [3002]: new control connections refused (stimulus)
         self.mastering_lost = False  # Table 1 [1024]: motion commands refused (stimulus)
         self.tool_firmware_outdated = False  # Table 1 [3039]: activation fails (stimulus)
+        self.variable_store_failed = False  # Table 1 [1550]: ListVariables fails (stimulus)
         self.invalid_programs: set[str] = set()  # Table 1 [3020]: damaged programs ([3014])
         self.minor_error_active = False
         self.last_checkpoint = 0

@@ -26,6 +26,7 @@ SWITCHES = {
     "firmware-upgrade": "stimulus_firmware_upgrade",
     "mastering-lost": "stimulus_mastering_lost",
     "tool-firmware-outdated": "stimulus_tool_firmware_outdated",
+    "variable-store-fault": "stimulus_variable_store_fault",
 }
 #: Stimuli without an argument, and the robot method each calls.
 ACTIONS = {

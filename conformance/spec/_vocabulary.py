@@ -60,6 +60,7 @@ STIMULUS_COMMANDS = (
     "firmware-upgrade",
     "mastering-lost",
     "tool-firmware-outdated",
+    "variable-store-fault",
     "status",
 )
 

@@ -1,7 +1,9 @@
 """Messages and refusals only a physical condition causes, driven through the stimulus port.
 
 Activation refused while the E-Stop is pressed ([1013]), drive overload ([3048]) and hard deceleration
-([2226]) on the monitoring port, and connections refused during a firmware upgrade ([3002]). A stimulus the
+([2226]) on the monitoring port, connections refused during a firmware upgrade ([3002]), and commands
+refused while a condition holds (mastering lost [1024], tool firmware outdated [3039], variable store
+unreadable [1550]). A stimulus the
 endpoint does not offer skips the case (``stimulate``); a real robot without a stimulus rig never runs them.
 """
 
@@ -271,6 +273,16 @@ def stimulus_cases(specs: SpecSet) -> list[Case]:
             needs=["deactivation", "stimulus", "stimulus:tool-firmware-outdated"],
             planned=("stimulus tool-firmware-outdated 1",),
         ),
+        make_case(
+            specs,
+            "CODE-1550",
+            "ListVariables while the variable store cannot be read gets [1550][errorMsg] (Table 1)",
+            _refused_while(1550, "variable-store-fault", "ListVariables()", activated=False),
+            requirements=["CMD-ListVariables"],
+            markers=["command"],
+            needs=["deactivation", "stimulus", "stimulus:variable-store-fault"],
+            planned=("stimulus variable-store-fault 1",),
+        ),
     ]
-    numbers = (1013, 3048, 2226, 3002, 1024, 3039)
+    numbers = (1013, 3048, 2226, 3002, 1024, 3039, 1550)
     return [case for case in cases if all(number in specs.codes for number in numbers)]

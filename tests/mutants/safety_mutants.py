@@ -266,6 +266,13 @@ class ActivatesWithOutdatedTool(Robot):
         return
 
 
+class VariableStoreFaultIgnored(Robot):
+    """ListVariables answers [2550] while the variable store cannot be read (Table 1: [1550])."""
+
+    def stimulus_variable_store_fault(self, failed: bool) -> None:
+        return
+
+
 class DamagedProgramRuns(Robot):
     """A saved program reported damaged ([3014]) still starts (Table 1: [3020] invalid)."""
 
@@ -289,6 +296,12 @@ STIMULUS_MUTANTS: tuple[tuple[str, dict[str, Any], tuple[str, ...], frozenset[st
         {"robot_class": ActivatesWithOutdatedTool},
         ("CODE-3039",),
         frozenset({"CODE-3039"}),
+    ),
+    (
+        "variable-store-fault-ignored",
+        {"robot_class": VariableStoreFaultIgnored},
+        ("CODE-1550",),
+        frozenset({"CODE-1550"}),
     ),
     ("damaged-program-runs", {"robot_class": DamagedProgramRuns}, ("CODE-3020",), frozenset({"CODE-3020"})),
     ("activates-under-estop", {"robot_class": ActivatesUnderEstop}, ("CODE-1013",), frozenset({"CODE-1013"})),
