@@ -106,7 +106,17 @@ def _not_applicable(specs: object) -> set[str]:
     codes = getattr(specs, "codes", None)
     if model is None or not isinstance(codes, Mapping):
         return set()
-    return {code.id for code in codes.values() if model not in getattr(code, "robots", (model,))}
+    other_model = {code.id for code in codes.values() if model not in getattr(code, "robots", (model,))}
+    # An erratum is the reading of the requirements it affects (see _errata_applied): when none of them
+    # applies to this model (ERRATA-I-10, the field name of a Meca500-only message), neither does it.
+    errata = getattr(specs, "errata", None)
+    if isinstance(errata, Mapping):
+        other_model |= {
+            erratum_id
+            for erratum_id, erratum in errata.items()
+            if (affects := tuple(getattr(erratum, "affects", ()))) and set(affects) <= other_model
+        }
+    return other_model
 
 
 def coverage(record: RunRecord, tally: WireTally | None = None) -> dict[str, dict[str, Any]]:

@@ -170,6 +170,10 @@ def all_messages_case(specs: SpecSet) -> Case:
         driver = Driver(ctx)
         codes = judge_transcript(driver, ctx.recorder.since(0))
         driver.exercise(*(specs.codes[code].id for code in codes if code in specs.codes))
+        # A code documented on no TCP port (codes.yaml ``ports: []``, e.g. [3031] of the EtherNet/IP input
+        # assembly, ERRATA-R-3) has one rule a TCP run can judge: it never comes. This pass judged that
+        # on every message received (``sent_on_documented_port``), so its requirement is exercised too.
+        driver.exercise(*(spec.id for spec in specs.codes.values() if not spec.ports))
 
     return make_case(
         specs,

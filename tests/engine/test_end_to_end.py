@@ -59,6 +59,17 @@ def test_a_quick_run_against_the_bundled_emulator_exits_0_with_no_deviation(tmp_
     assert report["suite"]["complete"] is True
     assert (tmp_path / "tmp" / "junit.xml").exists() and (tmp_path / "tmp" / "capture.pcap").exists()
     assert elapsed < 90, f"the quick run took {elapsed:.0f} s"
+    requirements = report["coverage"]["requirements"]
+    assert requirements["percent_of_applicable"] >= 99.0, requirements["not_exercised_ids"]
+    assert set(requirements["not_exercised_ids"]) == _readme_unreachable_requirements()
+
+
+def _readme_unreachable_requirements() -> set[str]:
+    """The requirement ids of README's table "Requirements no run exercises"."""
+    text = (REPO / "README.md").read_text(encoding="utf-8")
+    section = text.split("### Requirements no run exercises", 1)[1].split("\n#", 1)[0]
+    rows = [line.split("|")[1] for line in section.splitlines() if line.startswith("| ")]
+    return {name.strip() for row in rows[1:] if "---" not in row for name in row.split(",")}
 
 
 @pytest.mark.usefixtures("suite_available")
