@@ -264,6 +264,14 @@ def test_duplicate_delivers_each_frame_of_the_code_twice() -> None:
         peer.close()
 
 
+def _until(condition: Callable[[], bool], deadline_s: float = 5.0) -> None:
+    """Polls ``condition`` (an emulator state the test cannot be told of) until true or the deadline."""
+    end = time.monotonic() + deadline_s
+    while not condition():
+        assert time.monotonic() < end, "condition not reached before the deadline"
+        time.sleep(0.01)
+
+
 def test_truncate_banner_shortens_only_the_first_banner_body_of_each_connection(
     robot: EmulatorThread,
 ) -> None:
@@ -272,6 +280,9 @@ def test_truncate_banner_shortens_only_the_first_banner_body_of_each_connection(
             peer = Peer(proxy.control_port)
             assert peer.wait_frames(1)[0] == b"[3000][Connected]"
             peer.close()
+            # The emulator learns of the close through the proxy; until then a new connection would be
+            # refused with [3001] (one control connection at a time, §3.1.1), not banner-greeted.
+            _until(lambda: not robot.emulator.control_connected if robot.emulator else True)
 
 
 def test_truncate_banner_without_framing_cuts_the_frame_itself() -> None:
