@@ -1,7 +1,9 @@
-"""The ``meca-conformance`` command line (interfaces.md, "CLI").
+"""The ``meca-conformance`` command line (interfaces.md, "CLI"): it parses and dispatches, nothing more.
 
-Each sub-command is implemented by the part that owns it and imported lazily, so that ``spec lint``
-does not pay for the emulator or the engine. Usage errors exit 2 with one line on stderr.
+``run`` and ``replay`` options become one :class:`~conformance.app.RunConfig` (:func:`run_config`,
+:func:`replay_config`), which checks the values; every sub-command is carried out by
+:mod:`conformance.app`, imported lazily so that ``--version`` and a usage error pay for nothing else.
+Usage errors exit 2 with one line on stderr.
 """
 
 from __future__ import annotations
@@ -11,6 +13,10 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from conformance.app import RunConfig
 
 EXIT_OK = 0
 EXIT_DEVIATIONS = 1
@@ -146,6 +152,120 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: How the fields of a RunConfig are spelt on this command line (for the message of a bad value).
+OPTION_NAMES = {
+    "target": "--target",
+    "control_port": "--control-port",
+    "monitor_port": "--monitor-port",
+    "stimulus_port": "--stimulus-port",
+    "report_dir": "--report-dir",
+    "profile": "--profile",
+    "seed": "--seed",
+    "allow_motion": "--allow-motion",
+    "velocity_percent": "--velocity",
+    "max_duration_s": "--max-duration",
+    "baseline": "--baseline",
+    "select": "--select",
+    "list_only": "--list",
+    "dry_run": "--dry-run",
+    "specs_dir": "--specs",
+    "checks": "--checks",
+    "exclude_checks": "--exclude-checks",
+}
+
+
+def run_config(args: argparse.Namespace) -> RunConfig:
+    """The run that ``meca-conformance run …`` asks for (raises ConfigError on a bad value)."""
+    from conformance.app import RunConfig
+    from conformance.engine import Profile
+
+    return RunConfig(
+        target=args.target,
+        control_port=args.control_port,
+        monitor_port=args.monitor_port,
+        stimulus_port=args.stimulus_port,
+        report_dir=args.report_dir,
+        profile=Profile(args.profile),
+        seed=args.seed,
+        allow_motion=args.allow_motion,
+        velocity_percent=args.velocity,
+        max_duration_s=args.max_duration,
+        baseline=args.baseline,
+        select=args.select,
+        list_only=args.list,
+        dry_run=args.dry_run,
+        specs_dir=args.specs,
+    )
+
+
+def replay_config(args: argparse.Namespace) -> RunConfig:
+    """The run that ``meca-conformance replay …`` asks for (its cases are the transcripts)."""
+    from conformance.app import RunConfig
+    from conformance.engine import Profile
+
+    return RunConfig(
+        target=args.target,
+        control_port=args.control_port,
+        monitor_port=args.monitor_port,
+        stimulus_port=args.stimulus_port,
+        report_dir=args.report_dir,
+        profile=Profile(args.profile),
+        allow_motion=args.allow_motion,
+        max_duration_s=args.max_duration,
+        baseline=args.baseline,
+        list_only=args.list,
+        dry_run=args.dry_run,
+        specs_dir=args.specs,
+    )
+
+
+def _refused(args: argparse.Namespace, message: str) -> int:
+    """A ``run`` or ``replay`` whose options do not check: one line, the report saying why, exit 2."""
+    from conformance.app import ConfigError, RunConfig, write_refusal_report
+
+    sys.stderr.write(f"meca-conformance: error: {message}\n")
+    if args.list or args.dry_run:
+        return EXIT_USAGE
+    try:  # the report names the target when its address is usable
+        known = RunConfig(
+            target=args.target,
+            control_port=args.control_port,
+            monitor_port=args.monitor_port,
+            report_dir=args.report_dir,
+        )
+    except ConfigError:
+        known = RunConfig(report_dir=args.report_dir)
+    write_refusal_report(known, message, sys.stderr)
+    return EXIT_USAGE
+
+
+def _dispatch(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
+    from conformance import app
+
+    if args.command == "spec":
+        if args.spec_command is None:
+            parser.error("spec needs a sub-command: lint or coverage")
+        if args.spec_command == "lint":
+            return app.spec_lint(args.specs)
+        return app.spec_coverage(args.specs)
+    if args.command == "emulate":
+        return app.emulate(args)
+    if args.command == "analyze":
+        return app.analyze(args)
+    if args.command == "replay" and args.lint:
+        return app.lint_replay(args.transcripts, args.specs)
+    if args.command in ("run", "replay"):
+        try:
+            config = run_config(args) if args.command == "run" else replay_config(args)
+        except app.ConfigError as error:
+            return _refused(args, f"{OPTION_NAMES.get(error.field, error.field)}: {error.problem}")
+        if args.command == "run":
+            return app.run_suite(config)
+        return app.replay(config, args.transcripts)
+    parser.print_usage(sys.stderr)
+    return EXIT_USAGE
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
@@ -155,31 +275,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"meca-conformance {__version__}")
         return EXIT_OK
     try:
-        if args.command == "spec":
-            if args.spec_command is None:
-                parser.error("spec needs a sub-command: lint or coverage")
-            from conformance import spec as spec_module
-
-            specs_dir = args.specs if args.specs is not None else spec_module.default_specs_dir()
-            if args.spec_command == "lint":
-                return spec_module.lint_main(specs_dir)
-            return spec_module.coverage_main(specs_dir)
-        if args.command == "emulate":
-            from conformance import emulator
-
-            return emulator.emulate_main(args)
-        if args.command == "run":
-            from conformance import engine
-
-            return engine.run_main(args)
-        if args.command == "replay":
-            from conformance.transcripts._main import replay_main
-
-            return replay_main(args)
-        if args.command == "analyze":
-            from conformance.capture import analyze_main
-
-            return analyze_main(args)
+        return _dispatch(parser, args)
     except KeyboardInterrupt:
         sys.stderr.write("meca-conformance: interrupted\n")
         return EXIT_USAGE
@@ -188,5 +284,3 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise
         sys.stderr.write(f"meca-conformance: internal error: {type(error).__name__}: {error}\n")
         return EXIT_USAGE
-    parser.print_usage(sys.stderr)
-    return EXIT_USAGE

@@ -11,39 +11,37 @@ one control connection at a time, so with ``--target`` the plugin refuses more t
 
 from __future__ import annotations
 
-import contextlib
+import importlib
 import importlib.util
-import time
 from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import pytest
 
-from conformance.engine import (
-    Baseline,
-    BaselineError,
-    Case,
-    CaseResult,
-    Outcome,
-    Profile,
-    Runner,
-    RunOptions,
-    RunRecord,
-    Target,
-    load_baseline,
-    velocity_percent,
-)
+from conformance.app import CaseSession, ConfigError, RunConfig, UsageError, load_run_baseline, load_specs
+from conformance.engine import CASE_MARKERS, Baseline, Case, CaseResult, Outcome, Profile
+
+if TYPE_CHECKING:
+    from conformance.spec import SpecSet
 
 SUITE_PACKAGE = "conformance.suite"
-MARKERS = {
-    "connection": "connection rules of the control and monitoring ports (§3.1.1, §3.1.2)",
-    "command": "a command's replies, errors and arguments",
-    "code": "a reply or message code's payload",
-    "monitoring": "monitoring-port behaviour (§3.2.3)",
-    "motion": "moves the robot (skipped on a real target without --allow-motion)",
-    "safety": "safety-stop sequences (§3.3)",
-    "error_mode": "error mode entry and reset (§3.3.1)",
+#: How the fields of a RunConfig are spelt as options of this plugin (for the message of a bad value).
+OPTION_NAMES = {
+    "target": "--target",
+    "control_port": "--control-port",
+    "monitor_port": "--monitor-port",
+    "stimulus_port": "--stimulus-port",
+    "report_dir": "--conformance-report-dir",
+    "profile": "--conformance-profile",
+    "seed": "--conformance-seed",
+    "allow_motion": "--allow-motion",
+    "velocity_percent": "--conformance-velocity",
+    "max_duration_s": "--conformance-max-duration",
+    "baseline": "--conformance-baseline",
+    "specs_dir": "--conformance-specs",
+    "checks": "--checks",
+    "exclude_checks": "--exclude-checks",
 }
 _STATE = pytest.StashKey["_PluginState"]()
 _SUITE_DIRECTORY = pytest.StashKey[Path | None]()
@@ -84,9 +82,32 @@ def pytest_addoption(parser: pytest.Parser) -> None:
     )
 
 
+def run_config(config: pytest.Config) -> RunConfig:
+    """The run that the plugin's options ask for (raises ConfigError on a bad value)."""
+
+    def path(option: str) -> Path | None:
+        value = config.getoption(option)
+        return Path(value) if value else None
+
+    return RunConfig(
+        target=config.getoption("target"),
+        control_port=config.getoption("control_port"),
+        monitor_port=config.getoption("monitor_port"),
+        stimulus_port=config.getoption("stimulus_port"),
+        report_dir=path("conformance_report_dir"),
+        profile=Profile(config.getoption("conformance_profile")),
+        seed=config.getoption("conformance_seed"),
+        allow_motion=config.getoption("allow_motion"),
+        velocity_percent=config.getoption("conformance_velocity"),
+        max_duration_s=config.getoption("conformance_max_duration"),
+        baseline=path("conformance_baseline"),
+        specs_dir=path("conformance_specs"),
+    )
+
+
 def pytest_configure(config: pytest.Config) -> None:
-    for name, text in MARKERS.items():
-        config.addinivalue_line("markers", f"{name}: {text}")
+    for name, text in CASE_MARKERS.items():
+        config.addinivalue_line("markers", f"{name.replace('-', '_')}: {text}")
     workers = config.getoption("numprocesses", default=None)
     if config.getoption("target") is not None and workers not in (None, 0, 1):
         raise pytest.UsageError(
@@ -94,18 +115,15 @@ def pytest_configure(config: pytest.Config) -> None:
             "xdist worker (-n 0 or -n 1)"
         )
     try:
-        velocity_percent(config.getoption("conformance_velocity"), emulated=True)
-    except ValueError as error:
-        raise pytest.UsageError(f"--conformance-velocity: {error}") from None
-    bound = config.getoption("conformance_max_duration")
-    if bound is not None and not bound > 0:
-        raise pytest.UsageError(f"--conformance-max-duration: must be more than 0 s, not {bound:g}")
-    baseline_path = config.getoption("conformance_baseline")
-    if baseline_path:
-        try:
-            _state(config).baseline = load_baseline(Path(baseline_path))
-        except BaselineError as error:
-            raise pytest.UsageError(f"--conformance-baseline: {error}") from None
+        run = run_config(config)
+    except ConfigError as error:
+        raise pytest.UsageError(f"{OPTION_NAMES.get(error.field, error.field)}: {error.problem}") from None
+    state = _state(config)
+    state.run_config = run
+    try:
+        state.baseline = load_run_baseline(run.baseline)
+    except UsageError as error:
+        raise pytest.UsageError(f"--conformance-baseline: {error}") from None
 
 
 def _suite_directory(config: pytest.Config) -> Path | None:
@@ -194,28 +212,24 @@ def _deviation_lines(result: CaseResult) -> list[str]:
 
 
 class _PluginState:
-    """The run behind the items: specs and cases at collection, target and runner at the first item."""
+    """The run behind the items: specs and cases at collection, the session at the first item."""
 
     def __init__(self, config: pytest.Config) -> None:
         self.config = config
+        #: Built (and refused with a usage error) in pytest_configure, before any item runs.
+        self.run_config = RunConfig()
+        self.baseline = Baseline()
         self._cases: list[Case] | None = None
-        self._specs: Any = None
-        self._stack = contextlib.ExitStack()
-        self._runner: Runner | None = None
-        #: Loaded (and refused with a usage error) in pytest_configure, before any item runs.
-        self.baseline: Baseline | None = None
-        self.record: RunRecord | None = None
+        self._specs: SpecSet | None = None
+        self._session: CaseSession | None = None
 
     @property
-    def specs(self) -> Any:
+    def specs(self) -> SpecSet:
         if self._specs is None:
-            from conformance.spec import SpecError, load_specs
-
-            specs_dir = self.config.getoption("conformance_specs")
             try:
-                self._specs = load_specs(Path(specs_dir) if specs_dir else None)
-            except SpecError as error:
-                raise pytest.UsageError(f"meca-conformance: the specs do not load: {error}") from None
+                self._specs = load_specs(self.run_config)
+            except UsageError as error:
+                raise pytest.UsageError(f"meca-conformance: {error}") from None
         return self._specs
 
     @property
@@ -225,71 +239,21 @@ class _PluginState:
             self._cases = list(module.collect_cases(self.specs))
         return self._cases
 
-    def _target(self) -> Target:
-        host = self.config.getoption("target")
-        if host is None:
-            from conformance.engine import UsageError, bundled_emulator
-
-            try:
-                return self._stack.enter_context(bundled_emulator())
-            except UsageError as error:
-                raise pytest.UsageError(f"meca-conformance: {error}") from None
-        return Target(
-            host=str(host),
-            control_port=int(self.config.getoption("control_port")),
-            monitor_port=int(self.config.getoption("monitor_port")),
-            stimulus_port=self.config.getoption("stimulus_port"),
-            emulated=False,
-        )
-
-    def _start(self) -> Runner:
-        from conformance.engine import TransportChannelFactory
-
-        target = self._target()
-        options = RunOptions(
-            allow_motion=bool(self.config.getoption("allow_motion")),
-            profile=Profile(self.config.getoption("conformance_profile")),
-            seed=int(self.config.getoption("conformance_seed")),
-            # validated in pytest_configure: cannot raise here
-            velocity_percent=velocity_percent(self.config.getoption("conformance_velocity"), target.emulated),
-            max_duration_s=self.config.getoption("conformance_max_duration"),
-        )
-        runner = Runner(
-            specs=self.specs,
-            target=target,
-            options=options,
-            factory=TransportChannelFactory(target),
-            baseline=self.baseline,
-        )
-        self.record = runner.new_record([])
-        unreachable = runner.connect()
-        if unreachable is not None:
-            self.record.error = f"cannot reach {target.host}:{target.control_port}: {unreachable}"
-        return runner
-
     def run(self, case: Case) -> CaseResult:
-        if self._runner is None:
-            self._runner = self._start()
-        result = self._runner.run_case(case)
-        assert self.record is not None
-        self.record.cases.append(case)
-        self.record.results.append(result)
-        return result
+        if self._session is None:
+            report_dir = self.run_config.report_dir
+            worker = getattr(self.config, "workerinput", {}).get("workerid")
+            if report_dir is not None and worker:
+                report_dir = report_dir / worker
+            self._session = CaseSession(self.run_config, self.specs, self.baseline, report_dir=report_dir)
+        try:
+            return self._session.run_case(case)
+        except UsageError as error:
+            raise pytest.UsageError(f"meca-conformance: {error}") from None
 
     def finish(self) -> None:
-        try:
-            if self._runner is not None and self.record is not None:
-                self._runner.close()
-                self.record.finished_monotonic = time.monotonic()
-                report_dir = self.config.getoption("conformance_report_dir")
-                if report_dir:
-                    from conformance.reporting import ReportWriter
-
-                    worker = getattr(self.config, "workerinput", {}).get("workerid")
-                    directory = Path(report_dir) / worker if worker else Path(report_dir)
-                    ReportWriter(directory).write(self.record, final=True)
-        finally:
-            self._stack.close()
+        if self._session is not None:
+            self._session.finish()
 
 
 def _state(config: pytest.Config) -> _PluginState:

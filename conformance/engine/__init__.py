@@ -1,4 +1,4 @@
-"""The conformance engine: cases, their context, the runner and ``meca-conformance run``.
+"""The conformance engine: cases, their context and the runner (``conformance.app`` composes a run).
 
 See docs/contracts.md ("Engine") for the seams with the suite, the transport and the reporting.
 """
@@ -33,7 +33,6 @@ from conformance.engine._context import (
     ControlSession,
 )
 from conformance.engine._guard import MotionGuard, motion_command_names
-from conformance.engine._main import UsageError, bundled_emulator, run_main
 from conformance.engine._memory import BarrierMode, Blocker, RunMemory
 from conformance.engine._options import (
     PROFILE_SETTINGS,
@@ -43,9 +42,20 @@ from conformance.engine._options import (
     Target,
     velocity_percent,
 )
-from conformance.engine._runner import EXIT_DEVIATIONS, EXIT_ERROR, EXIT_OK, RunListener, Runner, RunRecord
+from conformance.engine._runner import (
+    EXIT_DEVIATIONS,
+    EXIT_ERROR,
+    EXIT_OK,
+    RunListener,
+    Runner,
+    RunRecord,
+    Terminated,
+    interruption,
+    signal_name,
+)
 from conformance.engine._select import SelectionError, compile_selection, select_cases
 from conformance.engine._waits import RUN_BOUND_S, WAIT_SECONDS, Wait
+from conformance.engine._wording import printable
 
 __all__ = [
     "CASE_MARKERS",
@@ -87,16 +97,17 @@ __all__ = [
     "SkipCase",
     "SuiteError",
     "Target",
+    "Terminated",
     "TrackingFactory",
     "TransportChannelFactory",
-    "UsageError",
     "Wait",
-    "bundled_emulator",
     "compile_selection",
     "describe_error",
+    "interruption",
     "load_baseline",
     "motion_command_names",
-    "run_main",
+    "printable",
     "select_cases",
+    "signal_name",
     "velocity_percent",
 ]

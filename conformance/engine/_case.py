@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import enum
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from types import MappingProxyType
 from typing import TYPE_CHECKING
 
 from conformance.checks._findings import Deviation, Note
@@ -13,8 +14,19 @@ from conformance.engine._memory import Blocker
 if TYPE_CHECKING:
     from conformance.engine._context import CaseContext
 
-#: The markers a case may carry (docs/contracts.md); pytest sees them with ``-`` spelt ``_``.
-CASE_MARKERS = frozenset({"connection", "command", "code", "monitoring", "motion", "safety", "error-mode"})
+#: The markers a case may carry and what each says (docs/contracts.md); the pytest plugin registers them
+#: with ``-`` spelt ``_``, ``--select`` matches either spelling.
+CASE_MARKERS: Mapping[str, str] = MappingProxyType(
+    {
+        "connection": "connection rules of the control and monitoring ports (§3.1.1, §3.1.2)",
+        "command": "a command's replies, errors and arguments",
+        "code": "a reply or message code's payload",
+        "monitoring": "monitoring-port behaviour (§3.2.3)",
+        "motion": "moves the robot (skipped on a real target without --allow-motion)",
+        "safety": "safety-stop sequences (§3.3)",
+        "error-mode": "error mode entry and reset (§3.3.1)",
+    }
+)
 
 
 class Outcome(enum.StrEnum):

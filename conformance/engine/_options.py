@@ -59,6 +59,8 @@ class RunOptions:
     dry_run: bool = False
     connect_timeout_s: float = 5.0
     max_duration_s: float | None = None  # --max-duration; None: RUN_BOUND_S scaled by the profile
+    #: The names of the checks the suite applies (``RunConfig.selected_checks``); None: every check.
+    checks: frozenset[str] | None = None
     #: Replaces the profile's time scale (tests that prove a missing message shorten every wait).
     time_scale_override: float | None = None
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import argparse
 import re
 import socket
 import threading
@@ -12,8 +11,9 @@ from pathlib import Path
 from types import SimpleNamespace
 from typing import Any
 
+from conformance.app import RunConfig
 from conformance.checks._findings import Deviation, Note
-from conformance.engine import Case, CaseContext
+from conformance.engine import Case, CaseContext, Profile
 
 BANNER = b"[3000][Connected to MCS500 v11.1.4.]\x00"
 
@@ -229,31 +229,16 @@ def waits_forever(ctx: CaseContext) -> None:
     ctx.control.wait_for([9999], timeout=600)
 
 
-def run_args(report_dir: Path, **overrides: Any) -> argparse.Namespace:
-    values: dict[str, Any] = {
-        "command": "run",
-        "target": None,
-        "control_port": 10000,
-        "monitor_port": 10001,
-        "stimulus_port": None,
-        "report_dir": report_dir,
-        "profile": "quick",
-        "seed": 0,
-        "allow_motion": False,
-        "baseline": None,
-        "select": None,
-        "list": False,
-        "dry_run": False,
-        "specs": None,
-        "velocity": None,
-    }
+def run_args(report_dir: Path, **overrides: Any) -> RunConfig:
+    """The configuration of a quick run writing to ``report_dir``; ``overrides`` are RunConfig fields."""
+    values: dict[str, Any] = {"report_dir": report_dir, "profile": Profile.QUICK}
     values.update(overrides)
-    return argparse.Namespace(**values)
+    return RunConfig(**values)
 
 
 @dataclass
 class CaseSet:
-    """A ``collect`` callable for run_main that hands out fixed cases."""
+    """A ``collect`` callable for run_suite that hands out fixed cases."""
 
     cases: list[Case] = field(default_factory=list)
 

@@ -20,9 +20,9 @@ import pytest
 from hostile.endpoints import BannerThenClose, MonitorRefuses, NeverAnswers
 from wire.proxy import DropField, RewriteBody, Rule, WireProxy
 
-from conformance.cli import build_parser
+from conformance.app import run_suite
+from conformance.cli import build_parser, run_config
 from conformance.emulator import EmulatorConfig, EmulatorThread
-from conformance.engine import run_main
 from conformance.transcript import Recorder
 from conformance.transport import ControlChannel, DeadlineExceeded
 
@@ -52,7 +52,7 @@ def run_against(endpoint: Any, select: str, report_dir: Path) -> tuple[int, dict
         argv += ["--stimulus-port", str(endpoint.stimulus_port)]
     argv += ["--max-duration", "30", "--report-dir", str(report_dir), "--select", select]
     err = io.StringIO()
-    code = run_main(build_parser().parse_args(argv), out=io.StringIO(), err=err)
+    code = run_suite(run_config(build_parser().parse_args(argv)), out=io.StringIO(), err=err)
     return code, json.loads((report_dir / "report.json").read_text(encoding="utf-8")), err.getvalue()
 
 

@@ -12,8 +12,9 @@ from xml.etree import ElementTree
 import jsonschema
 from engine_fakes import CaseSet, FakeEndpoint, case, fake_specs, run_args, status_passes
 
+from conformance.app import run_suite
 from conformance.checks._findings import Deviation, merge_findings
-from conformance.engine import CaseContext, run_main
+from conformance.engine import CaseContext
 from conformance.reporting._json import report_schema
 
 
@@ -45,7 +46,7 @@ def test_silence_from_an_endpoint_that_still_answers_is_a_deviation_on_the_requi
         cases = CaseSet(
             [case("CMD-Ignored", waits_for_an_answer_that_never_comes), case("A-2", status_passes)]
         )
-        code = run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
+        code = run_suite(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
     assert code == 1
     entries = _cases(tmp_path)
     silent = entries["CMD-Ignored"]
@@ -71,7 +72,7 @@ def test_silence_from_an_endpoint_that_answers_nothing_is_an_error_and_the_run_s
             + [case(f"B-{n}", status_passes, budget_s=30) for n in range(20)]
         )
         started = time.monotonic()
-        code = run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
+        code = run_suite(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
         elapsed = time.monotonic() - started
     assert code == 2
     entries = _cases(tmp_path)
@@ -102,7 +103,7 @@ def test_a_setup_the_endpoint_breaks_is_reported_once_and_blocks_later_cases_at_
             [case(f"C-{n}", needs_activation, requirements=[f"CMD-C{n}"]) for n in range(12)]
             + [case("A-9", status_passes)]
         )
-        code = run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
+        code = run_suite(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
     assert code == 1  # the deviation that blocks them is reported
     assert attempts == ["C-0"]  # the set-up was tried once, not twelve times
     report = _report(tmp_path)
@@ -131,7 +132,7 @@ def test_every_run_ends_by_its_bound_and_says_why_the_rest_did_not_run(tmp_path:
     with FakeEndpoint(ignores={"Ignored"}) as endpoint:
         cases = CaseSet([case(f"S-{n}", waits_for_an_answer_that_never_comes) for n in range(40)])
         started = time.monotonic()
-        code = run_main(_target(endpoint, tmp_path, max_duration=3.0), specs=fake_specs(), collect=cases)
+        code = run_suite(_target(endpoint, tmp_path, max_duration_s=3.0), specs=fake_specs(), collect=cases)
         elapsed = time.monotonic() - started
     assert elapsed < 3.0 + 5.0  # the bound, plus one probe of the case that was running
     report = _report(tmp_path)
@@ -140,15 +141,6 @@ def test_every_run_ends_by_its_bound_and_says_why_the_rest_did_not_run(tmp_path:
     assert outcomes[0] == "deviation" and outcomes[-1] == "error"
     assert report["cases"][-1]["reason"].startswith("not run: the run reached its bound of 3 s")
     assert code == 1
-
-
-def test_a_bound_of_zero_seconds_is_a_usage_error(tmp_path: Path, capsys: Any) -> None:
-    with FakeEndpoint() as endpoint:
-        code = run_main(
-            _target(endpoint, tmp_path, max_duration=0.0), specs=fake_specs(), collect=CaseSet([])
-        )
-    assert code == 2
-    assert capsys.readouterr().err.count("\n") == 1
 
 
 def test_findings_of_one_rule_on_one_message_kind_are_merged_with_a_count_and_the_last_example() -> None:
@@ -171,6 +163,6 @@ def test_the_merged_count_reaches_report_json(tmp_path: Path) -> None:
             ctx.report(Deviation("CODE-2007", "3.2.2", "7 fields", f"[2007][{n}]", "short status"))
 
     with FakeEndpoint() as endpoint:
-        run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=CaseSet([case("R-1", repeats)]))
+        run_suite(_target(endpoint, tmp_path), specs=fake_specs(), collect=CaseSet([case("R-1", repeats)]))
     (deviation,) = _cases(tmp_path)["R-1"]["deviations"]
     assert deviation["count"] == 50 and deviation["last_observed"] == "[2007][49]"

@@ -20,7 +20,7 @@ SCRIPT = """
 import sys
 from pathlib import Path
 from engine_fakes import CaseSet, case, fake_specs, run_args, status_passes
-from conformance.engine import run_main
+from conformance.app import run_suite
 
 
 def asks_then_waits(ctx):
@@ -33,7 +33,7 @@ cases = CaseSet(
     [case("A-1", status_passes), case("A-2", asks_then_waits, budget_s=120), case("A-3", status_passes)]
 )
 args = run_args(report_dir, target="127.0.0.1", control_port=port, monitor_port=port)
-sys.exit(run_main(args, specs=fake_specs(), collect=cases))
+sys.exit(run_suite(args, specs=fake_specs(), collect=cases))
 """
 
 

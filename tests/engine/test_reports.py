@@ -23,7 +23,7 @@ from engine_fakes import (
     status_passes,
 )
 
-from conformance.engine import run_main
+from conformance.app import run_suite
 from conformance.reporting import report_schema
 
 INTERFACE_KEYS = {
@@ -51,7 +51,7 @@ def report_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
     )
     with FakeEndpoint() as endpoint:
         args = run_args(directory, target="127.0.0.1", control_port=endpoint.port, monitor_port=endpoint.port)
-        assert run_main(args, specs=fake_specs(), collect=cases) == 1
+        assert run_suite(args, specs=fake_specs(), collect=cases) == 1
     return directory
 
 
@@ -182,7 +182,7 @@ def test_summary_table_lists_outcomes_and_each_deviation(
 ) -> None:
     with FakeEndpoint() as endpoint:
         args = run_args(tmp_path, target="127.0.0.1", control_port=endpoint.port, monitor_port=endpoint.port)
-        run_main(args, specs=fake_specs(), collect=CaseSet([case("CMD-GetStatusRobot", status_deviates)]))
+        run_suite(args, specs=fake_specs(), collect=CaseSet([case("CMD-GetStatusRobot", status_deviates)]))
     out = capsys.readouterr().out
     assert "deviation" in out and "RT › GetStatusRobot" in out
     assert "expected: [2007][as,hs,sm,es,pm,eob,eom] with hs 0" in out

@@ -26,7 +26,7 @@ def test_every_case_id_is_unique_and_starts_with_a_requirement_of_the_spec() -> 
 
 def test_markers_and_needs_are_the_ones_the_engine_knows() -> None:
     for case in collect_cases(specs()):
-        assert case.markers <= CASE_MARKERS, case.id
+        assert case.markers <= CASE_MARKERS.keys(), case.id
         assert all(need in KNOWN_NEEDS or need.startswith("stimulus:") for need in case.needs), case.id
 
 

@@ -3,7 +3,6 @@ breaks their rule; a failed case's transcript replays to the same verdict (in-pr
 
 from __future__ import annotations
 
-import argparse
 import io
 from pathlib import Path
 from typing import Any
@@ -24,9 +23,8 @@ from conformance.engine import Outcome, Runner, RunOptions, TransportChannelFact
 from conformance.engine._options import Profile
 from conformance.reporting import ReportWriter
 from conformance.suite import collect_cases
-from conformance.transcripts import Message, TranscriptError, build_transcript, match_items
+from conformance.transcripts import Message, TranscriptError, build_transcript, lint_transcripts, match_items
 from conformance.transcripts._cases import default_transcripts_dir, transcript_cases
-from conformance.transcripts._main import lint_main
 
 FIXTURES = default_transcripts_dir()
 
@@ -87,8 +85,8 @@ def _run(cases: list[Any], report_dir: Path | None = None, **config: Any) -> lis
 
 
 def test_every_fixed_transcript_lints_clean_against_the_specs() -> None:
-    out, err = io.StringIO(), io.StringIO()
-    assert lint_main(argparse.Namespace(transcripts=[FIXTURES], specs=None), out, err) == 0, out.getvalue()
+    out = io.StringIO()
+    assert lint_transcripts([FIXTURES], specs(), out) == 0, out.getvalue()
 
 
 def test_a_transcript_that_names_an_unknown_code_or_connection_is_refused_with_every_problem() -> None:

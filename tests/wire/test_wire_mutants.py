@@ -1,6 +1,6 @@
 """Wire-level mutants: a conformant emulator behind a WireProxy that breaks one thing on the wire.
 
-For each mutant the suite, run in-process through the CLI's own parser and ``run_main``, must find a
+For each mutant the suite, run in-process through the CLI's own parser and ``run_suite``, must find a
 deviation on the requirement the mutation breaks, and must not turn the mutation into an ``error``
 anywhere else: the selection of each mutant has the case written for its requirement AND the shared
 paths the mutation also hits (activation, the barrier, the banner, motion), which must give verdicts.
@@ -16,9 +16,9 @@ from typing import Any
 
 import pytest
 
-from conformance.cli import build_parser
+from conformance.app import run_suite
+from conformance.cli import build_parser, run_config
 from conformance.emulator import EmulatorConfig, EmulatorThread
-from conformance.engine import run_main
 from wire.proxy import (
     AddField,
     DropBanner,
@@ -253,7 +253,7 @@ CONFORMANT = [
 
 
 def run_mutant(mutant: Mutant, report_dir: Path) -> tuple[int, dict[str, Any]]:
-    """Run the mutant's selection through the CLI parser and ``run_main``; give the exit code and report."""
+    """Run the mutant's selection through the CLI parser and ``run_suite``; give the exit code and report."""
     from wire.proxy import WireProxy
 
     config = EmulatorConfig(control_port=0, monitor_port=0, stimulus_port=0)
@@ -265,7 +265,7 @@ def run_mutant(mutant: Mutant, report_dir: Path) -> tuple[int, dict[str, Any]]:
         argv += ["--control-port", str(proxy.control_port), "--monitor-port", str(proxy.monitor_port)]
         argv += ["--stimulus-port", str(robot.stimulus_port), "--allow-motion", "--profile", "quick"]
         argv += ["--max-duration", f"{BOUND_S:g}", "--report-dir", str(report_dir), "--select", mutant.select]
-        code = run_main(build_parser().parse_args(argv), out=io.StringIO(), err=io.StringIO())
+        code = run_suite(run_config(build_parser().parse_args(argv)), out=io.StringIO(), err=io.StringIO())
     return code, json.loads((report_dir / "report.json").read_text(encoding="utf-8"))
 
 

@@ -1,4 +1,4 @@
-"""run_main end to end on fake cases against a tiny in-test TCP endpoint: exit codes, errors, the guard."""
+"""run_suite end to end on fake cases against a tiny in-test TCP endpoint: exit codes, errors, the guard."""
 
 from __future__ import annotations
 
@@ -24,7 +24,7 @@ from engine_fakes import (
     waits_forever,
 )
 
-from conformance.engine import run_main
+from conformance.app import run_suite
 
 
 def _target(endpoint: FakeEndpoint, report_dir: Path, **overrides: object) -> object:
@@ -47,7 +47,7 @@ def _outcomes(report_dir: Path) -> dict[str, str]:
 def test_run_exits_0_when_no_case_deviates(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     with FakeEndpoint() as endpoint:
         cases = CaseSet([case("CMD-GetStatusRobot", status_passes), case("PROTO-X", status_note)])
-        code = run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
+        code = run_suite(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
     assert code == 0
     assert _outcomes(tmp_path) == {"CMD-GetStatusRobot": "passed", "PROTO-X": "informational"}
     captured = capsys.readouterr()
@@ -60,7 +60,7 @@ def test_run_exits_1_on_an_unexpected_deviation_and_lists_it(
 ) -> None:
     with FakeEndpoint() as endpoint:
         cases = CaseSet([case("CMD-GetStatusRobot", status_deviates), case("CODE-2007", status_passes)])
-        code = run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
+        code = run_suite(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
     assert code == 1
     assert _outcomes(tmp_path) == {"CMD-GetStatusRobot": "deviation", "CODE-2007": "passed"}
     out = capsys.readouterr().out
@@ -72,7 +72,7 @@ def test_a_baseline_list_turns_the_known_deviation_into_an_expected_deviation(tm
     baseline.write_text(json.dumps([{"case": "CMD-GetStatusRobot", "requirement": "CMD-GetStatusRobot"}]))
     with FakeEndpoint() as endpoint:
         cases = CaseSet([case("CMD-GetStatusRobot", status_deviates)])
-        code = run_main(
+        code = run_suite(
             _target(endpoint, tmp_path / "r", baseline=baseline), specs=fake_specs(), collect=cases
         )
     assert code == 0
@@ -82,15 +82,15 @@ def test_a_baseline_list_turns_the_known_deviation_into_an_expected_deviation(tm
 def test_a_previous_report_serves_as_baseline(tmp_path: Path) -> None:
     cases = CaseSet([case("CMD-GetStatusRobot", status_deviates)])
     with FakeEndpoint() as endpoint:
-        assert run_main(_target(endpoint, tmp_path / "first"), specs=fake_specs(), collect=cases) == 1
+        assert run_suite(_target(endpoint, tmp_path / "first"), specs=fake_specs(), collect=cases) == 1
         again = _target(endpoint, tmp_path / "second", baseline=tmp_path / "first" / "report.json")
-        assert run_main(again, specs=fake_specs(), collect=cases) == 0
+        assert run_suite(again, specs=fake_specs(), collect=cases) == 0
     assert _outcomes(tmp_path / "second") == {"CMD-GetStatusRobot": "expected-deviation"}
 
 
 def test_a_missing_baseline_file_is_a_usage_error(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     args = run_args(tmp_path, target="127.0.0.1", baseline=tmp_path / "nope.json")
-    assert run_main(args, specs=fake_specs(), collect=CaseSet([case("A-1", status_passes)])) == 2
+    assert run_suite(args, specs=fake_specs(), collect=CaseSet([case("A-1", status_passes)])) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "baseline file not found" in err
 
@@ -101,7 +101,7 @@ def test_unreachable_target_exits_2_with_one_stderr_line_and_still_writes_the_re
     port = free_port()
     args = run_args(tmp_path, target="127.0.0.1", control_port=port, monitor_port=port)
     started = time.monotonic()
-    code = run_main(
+    code = run_suite(
         args, specs=fake_specs(), collect=CaseSet([case(f"A-{n}", status_passes) for n in range(5)])
     )
     assert time.monotonic() - started < 10
@@ -118,7 +118,7 @@ def test_the_report_is_written_when_the_endpoint_dies_mid_run(tmp_path: Path) ->
     with FakeEndpoint(close_after_banner=True) as endpoint:
         cases = CaseSet([case(f"CMD-{n}", status_passes) for n in range(4)])
         started = time.monotonic()
-        code = run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
+        code = run_suite(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
     assert time.monotonic() - started < 20
     assert code == 2
     outcomes = _outcomes(tmp_path)
@@ -140,7 +140,7 @@ def test_remaining_cases_are_errors_quickly_once_the_endpoint_is_gone(tmp_path: 
         + [case(f"B-{n}", status_passes, budget_s=60) for n in range(30)]
     )
     started = time.monotonic()
-    code = run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
+    code = run_suite(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
     assert time.monotonic() - started < 15
     assert code == 2
     outcomes = _outcomes(tmp_path)
@@ -163,7 +163,7 @@ def test_a_link_error_in_a_case_is_an_error_never_a_deviation(tmp_path: Path) ->
             channel.request("GetStatusRobot()", [2007], timeout=1)
 
         cases = CaseSet([case("A-1", drops_link), case("A-2", status_passes)])
-        code = run_main(args, specs=fake_specs(), collect=cases)
+        code = run_suite(args, specs=fake_specs(), collect=cases)
     assert code == 2
     assert _outcomes(tmp_path) == {"A-1": "error", "A-2": "passed"}
     entry = _report(tmp_path)["cases"][0]  # type: ignore[index]
@@ -173,7 +173,7 @@ def test_a_link_error_in_a_case_is_an_error_never_a_deviation(tmp_path: Path) ->
 def test_an_exception_in_a_case_is_an_error_and_the_run_goes_on(tmp_path: Path) -> None:
     with FakeEndpoint() as endpoint:
         cases = CaseSet([case("A-1", crashes), case("A-2", status_passes)])
-        assert run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases) == 2
+        assert run_suite(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases) == 2
     assert _outcomes(tmp_path) == {"A-1": "error", "A-2": "passed"}
     entry = _report(tmp_path)["cases"][0]  # type: ignore[index]
     assert "ZeroDivisionError: suite bug" in entry["reason"]
@@ -183,7 +183,7 @@ def test_a_case_past_its_deadline_is_an_error_and_the_next_case_runs(tmp_path: P
     with FakeEndpoint() as endpoint:
         cases = CaseSet([case("A-1", waits_forever, budget_s=1.0), case("A-2", status_passes)])
         started = time.monotonic()
-        assert run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases) == 2
+        assert run_suite(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases) == 2
         assert time.monotonic() - started < 10
     assert _outcomes(tmp_path) == {"A-1": "error", "A-2": "passed"}
     assert "deadline" in _report(tmp_path)["cases"][0]["reason"]  # type: ignore[index]
@@ -200,7 +200,7 @@ def test_without_allow_motion_no_motion_command_reaches_a_real_target(tmp_path: 
                 case("CMD-GetStatusRobot", status_passes),
             ]
         )
-        code = run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
+        code = run_suite(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases)
         received = bytes(endpoint.received)
     assert code == 2  # the sneaky case is a suite error
     outcomes = _outcomes(tmp_path)
@@ -219,7 +219,7 @@ def test_allow_motion_lets_a_motion_case_send_its_commands(tmp_path: Path) -> No
     with FakeEndpoint() as endpoint:
         cases = CaseSet([case("CMD-MoveJoints", moves_after_asking, needs=["motion"], markers=["motion"])])
         assert (
-            run_main(_target(endpoint, tmp_path, allow_motion=True), specs=fake_specs(), collect=cases) == 0
+            run_suite(_target(endpoint, tmp_path, allow_motion=True), specs=fake_specs(), collect=cases) == 0
         )
         assert b"MoveJoints(0,0,0,0)\x00" in bytes(endpoint.received)
 
@@ -230,7 +230,7 @@ def test_a_stimulus_case_is_skipped_without_a_stimulus_port(tmp_path: Path) -> N
 
     with FakeEndpoint() as endpoint:
         cases = CaseSet([case("SEQ-ESTOP", uses_stimulus, needs=["stimulus:estop"], markers=["safety"])])
-        assert run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases) == 0
+        assert run_suite(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases) == 0
     entry = _report(tmp_path)["cases"][0]  # type: ignore[index]
     assert entry["outcome"] == "skipped" and entry["reason"] == "no stimulus port given (--stimulus-port)"
 
@@ -251,7 +251,7 @@ def test_dry_run_prints_the_commands_and_connects_to_nothing(
         ]
     )
     args = run_args(tmp_path / "r", target="192.0.2.1", dry_run=True)
-    assert run_main(args, specs=fake_specs(), collect=cases) == 0
+    assert run_suite(args, specs=fake_specs(), collect=cases) == 0
     out = capsys.readouterr().out
     assert "GetStatusRobot()" in out and "waits for the reply to GetStatusRobot()" in out
     assert "skipped: motion not allowed" in out
@@ -265,7 +265,7 @@ def test_dry_run_without_target_shows_motion_commands_and_starts_no_emulator(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     cases = CaseSet([case("CMD-MoveJoints", moves_after_asking, needs=["motion"])])
-    assert run_main(run_args(tmp_path, dry_run=True), specs=fake_specs(), collect=cases) == 0
+    assert run_suite(run_args(tmp_path, dry_run=True), specs=fake_specs(), collect=cases) == 0
     out = capsys.readouterr().out
     assert "MoveJoints(0,0,0,0)" in out and "SyncCmdQueue" in out
 
@@ -274,7 +274,7 @@ def test_list_prints_case_ids_and_titles(capsys: pytest.CaptureFixture[str], tmp
     cases = CaseSet(
         [case("CMD-GetStatusRobot", status_passes, title="Status"), case("CODE-2007", status_passes)]
     )
-    assert run_main(run_args(tmp_path, list=True), specs=fake_specs(), collect=cases) == 0
+    assert run_suite(run_args(tmp_path, list_only=True), specs=fake_specs(), collect=cases) == 0
     lines = capsys.readouterr().out.splitlines()
     assert lines[0].split() == ["CMD-GetStatusRobot", "Status"]
     assert lines[1].startswith("CODE-2007")
@@ -286,10 +286,14 @@ def test_select_filters_by_glob_and_keyword_expression(
     cases = CaseSet(
         [case("CMD-GetStatusRobot", status_passes), case("CODE-2007", status_passes, markers=["code"])]
     )
-    assert run_main(run_args(tmp_path, list=True, select="CMD-*"), specs=fake_specs(), collect=cases) == 0
+    assert (
+        run_suite(run_args(tmp_path, list_only=True, select="CMD-*"), specs=fake_specs(), collect=cases) == 0
+    )
     assert capsys.readouterr().out.split()[0] == "CMD-GetStatusRobot"
     assert (
-        run_main(run_args(tmp_path, list=True, select="code and not CMD"), specs=fake_specs(), collect=cases)
+        run_suite(
+            run_args(tmp_path, list_only=True, select="code and not CMD"), specs=fake_specs(), collect=cases
+        )
         == 0
     )
     assert capsys.readouterr().out.split()[0] == "CODE-2007"
@@ -299,7 +303,7 @@ def test_a_selection_that_matches_nothing_is_a_usage_error(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
     cases = CaseSet([case("CMD-GetStatusRobot", status_passes)])
-    assert run_main(run_args(tmp_path, select="nothing-like-this"), specs=fake_specs(), collect=cases) == 2
+    assert run_suite(run_args(tmp_path, select="nothing-like-this"), specs=fake_specs(), collect=cases) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "no case matches" in err
 
@@ -319,7 +323,7 @@ def test_the_shared_session_retries_while_the_endpoint_still_holds_the_previous_
 ) -> None:
     with FakeEndpoint(refuse_first=2) as endpoint:
         cases = CaseSet([case("CMD-GetStatusRobot", status_passes)])
-        assert run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases) == 0
+        assert run_suite(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases) == 0
         assert endpoint.accepted == 3
     assert _report(tmp_path)["target"]["banner"] == "[3000][Connected to MCS500 v11.1.4.]"  # type: ignore[index]
 
@@ -338,7 +342,7 @@ def test_a_case_can_open_a_control_connection_without_waiting_for_the_banner(tmp
 
     with FakeEndpoint() as endpoint:
         cases = CaseSet([case("PROTO-BANNER", first_message)])
-        assert run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases) == 0
+        assert run_suite(_target(endpoint, tmp_path), specs=fake_specs(), collect=cases) == 0
     assert seen == [3000]
 
 
@@ -358,7 +362,7 @@ def test_specs_that_do_not_load_exit_2_and_still_leave_a_report_saying_why(
     with (broken / "codes.yaml").open("a", encoding="utf-8") as codes:
         codes.write("codes: [ {code: x\n")
     report_dir = tmp_path / "report"
-    assert run_main(run_args(report_dir, specs=broken)) == 2
+    assert run_suite(run_args(report_dir, specs_dir=broken)) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "the specs do not load" in err and "Traceback" not in err
     report = json.loads((report_dir / "report.json").read_text())

@@ -1,12 +1,12 @@
-"""``meca-conformance run``: the composition root that wires specs, cases, target, runner and reports.
+"""``meca-conformance run`` and ``replay``: specs, cases, target, runner and reports wired together.
 
-This module is the one place in the engine that reaches up into :mod:`conformance.reporting` (lazily,
-inside :func:`run_main`): the runner itself only emits events to listeners.
+The engine below only runs cases and emits events to listeners; this module chooses the target (the
+bundled emulator or ``RunConfig.target``), the reports and the console, and turns what the user asked
+for wrongly into one line on stderr and exit 2.
 """
 
 from __future__ import annotations
 
-import argparse
 import contextlib
 import signal
 import socket
@@ -14,139 +14,125 @@ import sys
 import threading
 from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, NoReturn, TextIO
+from typing import TYPE_CHECKING, NoReturn, TextIO
 
-from conformance.engine._baseline import Baseline, BaselineError, load_baseline
-from conformance.engine._case import Case, Outcome, SuiteError
-from conformance.engine._channels import DryChannelFactory, DryLog, TransportChannelFactory, describe_error
-from conformance.engine._options import Profile, RunOptions, Target, velocity_percent
-from conformance.engine._runner import (
+from conformance.app._config import RunConfig
+from conformance.app._emulator import UsageError, bundled_emulator
+from conformance.engine import (
     EXIT_ERROR,
     EXIT_OK,
+    Baseline,
+    BaselineError,
+    Case,
+    DryChannelFactory,
+    DryLog,
+    Outcome,
     Runner,
+    RunOptions,
     RunRecord,
+    SelectionError,
+    SuiteError,
+    Target,
     Terminated,
+    TransportChannelFactory,
     interruption,
+    load_baseline,
+    printable,
+    select_cases,
     signal_name,
 )
-from conformance.engine._select import SelectionError, select_cases
-from conformance.engine._wording import printable
+from conformance.reporting import ConsoleProgress, ReportWriter, print_summary
+from conformance.transcript import Recorder
 
 if TYPE_CHECKING:
     from conformance.spec import SpecSet
 
 PROG = "meca-conformance"
+#: Where the command line writes the report when no ``--report-dir`` is given (interfaces.md).
+DEFAULT_REPORT_DIR = Path("conformance-report")
 
-CaseCollector = Callable[[Any], Sequence[Case]]
+#: Gives the cases of a run from the loaded specs (the suite's ``collect_cases``, or replayed transcripts).
+CaseCollector = Callable[["SpecSet"], Sequence[Case]]
 
 
-class UsageError(Exception):
-    """A problem with what the user asked for: one line on stderr, exit 2."""
-
-
-def _load_specs(args: argparse.Namespace) -> SpecSet:
-    from conformance.spec import SpecError, load_specs
+def load_specs(config: RunConfig) -> SpecSet:
+    """The specs of ``config.specs_dir`` (default: the bundled ones); a :class:`UsageError` when they
+    do not load. The loader is looked up when called (a test may replace it), and the spec package with
+    its schemas is imported only by a run that loads specs (not by the plugin's start-up)."""
+    from conformance import spec
 
     try:
-        return load_specs(getattr(args, "specs", None))
-    except SpecError as error:
+        return spec.load_specs(config.specs_dir)
+    except spec.SpecError as error:
         raise UsageError(f"the specs do not load: {error}") from None
 
 
-def _collect(specs: Any) -> Sequence[Case]:
+def _collect_suite(specs: SpecSet) -> Sequence[Case]:
     from conformance.suite import collect_cases
 
     cases: Sequence[Case] = collect_cases(specs)
     return cases
 
 
-def _options(args: argparse.Namespace, emulated: bool) -> RunOptions:
-    try:
-        velocity = velocity_percent(getattr(args, "velocity", None), emulated)
-    except ValueError as error:
-        raise UsageError(f"--velocity: {error}") from None
-    return RunOptions(
-        allow_motion=bool(getattr(args, "allow_motion", False)),
-        profile=Profile(getattr(args, "profile", "standard") or "standard"),
-        seed=int(getattr(args, "seed", 0) or 0),
-        velocity_percent=velocity,
-        dry_run=bool(getattr(args, "dry_run", False)),
-        max_duration_s=_max_duration(getattr(args, "max_duration", None)),
-    )
-
-
-def _max_duration(value: object) -> float | None:
-    if value is None:
-        return None
-    try:
-        seconds = float(str(value))
-    except ValueError:
-        raise UsageError(f"--max-duration: not a number of seconds: {value!r}") from None
-    if not seconds > 0:
-        raise UsageError(f"--max-duration: must be more than 0 s, not {seconds:g}")
-    return seconds
-
-
-def _baseline(args: argparse.Namespace) -> Baseline:
-    path = getattr(args, "baseline", None)
+def load_run_baseline(path: Path | None) -> Baseline:
+    """The known deviations of ``path`` (empty without one); a :class:`UsageError` when it does not read."""
     if path is None:
         return Baseline()
     try:
-        return load_baseline(Path(path))
+        return load_baseline(path)
     except BaselineError as error:
         raise UsageError(str(error)) from None
 
 
-def run_main(
-    args: argparse.Namespace,
+def run_suite(
+    config: RunConfig,
     *,
-    specs: Any = None,
+    specs: SpecSet | None = None,
     collect: CaseCollector | None = None,
     out: TextIO | None = None,
     err: TextIO | None = None,
 ) -> int:
-    """Run the suite as ``args`` says; return the exit code (0 conformant, 1 deviations, 2 error).
+    """Run the cases as ``config`` says; return the exit code (0 conformant, 1 deviations, 2 error).
 
     ``specs`` and ``collect`` replace the spec loader and :func:`conformance.suite.collect_cases`
-    (tests run the engine on a few fake cases this way).
+    (``replay`` collects transcripts this way; tests run the engine on a few fake cases).
     """
     stdout = out if out is not None else sys.stdout
     stderr = err if err is not None else sys.stderr
     try:
-        loaded = specs if specs is not None else _load_specs(args)
-        cases = list((collect or _collect)(loaded))
+        loaded = specs if specs is not None else load_specs(config)
+        cases = list((collect or _collect_suite)(loaded))
         try:
-            selected = select_cases(cases, getattr(args, "select", None))
-        except SelectionError as error:
+            selected = select_cases(cases, config.select)
+        except SelectionError as error:  # RunConfig compiled it already: only a collector's odd case ids
             raise UsageError(f"--select: {error}") from None
         if not selected:
-            raise UsageError(f"no case matches --select {args.select!r} (see --list)")
-        if getattr(args, "list", False):
+            raise UsageError(f"no case matches --select {config.select!r} (see --list)")
+        if config.list_only:
             _print_list(selected, stdout)
             return EXIT_OK
-        baseline = _baseline(args)
-        if getattr(args, "dry_run", False):
-            return _dry_run(args, loaded, selected, stdout)
-        return _live_run(args, loaded, selected, baseline, stdout, stderr)
+        baseline = load_run_baseline(config.baseline)
+        if config.dry_run:
+            return _dry_run(config, loaded, selected, stdout)
+        return _live_run(config, loaded, selected, baseline, stdout, stderr)
     except UsageError as error:
         stderr.write(f"{PROG}: error: {error}\n")
-        if not (getattr(args, "list", False) or getattr(args, "dry_run", False)):
-            _write_error_report(args, str(error), stderr)
+        if not (config.list_only or config.dry_run):
+            write_refusal_report(config, str(error), stderr)
         return EXIT_ERROR
 
 
-def _write_error_report(args: argparse.Namespace, message: str, err: TextIO) -> None:
+def write_refusal_report(config: RunConfig, message: str, err: TextIO) -> None:
     """A run refused before it started (specs that do not load, a baseline that does not read, a
-    selection of nothing) still leaves report.json, junit.xml and capture.pcap saying why, so a CI job
-    that collects them finds the error instead of nothing."""
-    from conformance.reporting import ReportWriter
-    from conformance.transcript import Recorder
-
-    report_dir = Path(getattr(args, "report_dir", None) or "conformance-report")
-    if getattr(args, "target", None) is None:
+    selection of nothing, a bad option value) still leaves report.json, junit.xml and capture.pcap
+    saying why, so a CI job that collects them finds the error instead of nothing."""
+    report_dir = config.report_dir
+    if report_dir is None:
+        return
+    if config.target is None:
         target = Target("127.0.0.1", 0, 0, stimulus_port=None, emulated=True)
     else:
-        target = _target_from_args(args)
+        target = _given_target(config)
     record = RunRecord(specs=None, target=target, options=RunOptions(), recorder=Recorder())
     record.error = message
     record.finished_monotonic = record.started_monotonic
@@ -165,12 +151,14 @@ def _print_list(cases: Sequence[Case], out: TextIO) -> None:
 # -------------------------------------------------------------------------------------------------- dry run
 
 
-def _target_from_args(args: argparse.Namespace) -> Target:
+def _given_target(config: RunConfig) -> Target:
+    """The endpoint ``config.target`` names (not the bundled emulator)."""
+    assert config.target is not None
     return Target(
-        host=args.target,
-        control_port=args.control_port,
-        monitor_port=args.monitor_port,
-        stimulus_port=getattr(args, "stimulus_port", None),
+        host=config.target,
+        control_port=config.control_port,
+        monitor_port=config.monitor_port,
+        stimulus_port=config.stimulus_port,
         emulated=False,
     )
 
@@ -202,19 +190,19 @@ def _no_network() -> Iterator[None]:
         socket.socket.connect_ex = connect_ex  # type: ignore[method-assign]
 
 
-def _dry_run(args: argparse.Namespace, specs: Any, cases: Sequence[Case], out: TextIO) -> int:
+def _dry_run(config: RunConfig, specs: SpecSet, cases: Sequence[Case], out: TextIO) -> int:
     """Print what each case would send, connecting to nothing (docs/contracts.md, "Dry run")."""
     with _no_network():
-        return _dry_run_cases(args, specs, cases, out)
+        return _dry_run_cases(config, specs, cases, out)
 
 
-def _dry_run_cases(args: argparse.Namespace, specs: Any, cases: Sequence[Case], out: TextIO) -> int:
-    if getattr(args, "target", None) is None:
+def _dry_run_cases(config: RunConfig, specs: SpecSet, cases: Sequence[Case], out: TextIO) -> int:
+    if config.target is None:
         # The bundled emulator is not started: its ports would be chosen at start, so show placeholders.
         target = Target("127.0.0.1", 0, 0, stimulus_port=0, emulated=True)
     else:
-        target = _target_from_args(args)
-    options = _options(args, target.emulated)
+        target = _given_target(config)
+    options = config.run_options(emulated=target.emulated)
     log = DryLog()
     runner = Runner(specs=specs, target=target, options=options, factory=DryChannelFactory(log))
     where = "the bundled emulator" if target.emulated else f"{target.host}:{target.control_port}"
@@ -259,44 +247,15 @@ def _sigterm_interrupts() -> Iterator[None]:
         signal.signal(signal.SIGTERM, previous)
 
 
-@contextlib.contextmanager
-def bundled_emulator(**config: Any) -> Iterator[Target]:
-    """The reference emulator on free loopback ports, as the run's target (``run`` without --target, the
-    pytest plugin, the mutants). ``config`` overrides :class:`EmulatorConfig` fields (e.g. a mutant's
-    ``robot_class``). A start failure is a :class:`UsageError` (one line, exit 2), not a traceback."""
-    try:
-        from conformance.emulator import EmulatorConfig, EmulatorThread
-    except ImportError as error:
-        raise UsageError(f"the bundled emulator is not available: {error}") from None
-    settings: dict[str, Any] = {"host": "127.0.0.1", "control_port": 0, "monitor_port": 0, "stimulus_port": 0}
-    emulator = EmulatorThread(EmulatorConfig(**(settings | config)))
-    try:
-        emulator.start()
-    except Exception as error:
-        raise UsageError(f"cannot start the bundled emulator: {describe_error(error)}") from None
-    try:
-        yield Target(
-            host=emulator.host,
-            control_port=emulator.control_port,
-            monitor_port=emulator.monitor_port,
-            stimulus_port=emulator.stimulus_port,
-            emulated=True,
-        )
-    finally:
-        emulator.stop()
-
-
 def _live_run(
-    args: argparse.Namespace,
-    specs: Any,
+    config: RunConfig,
+    specs: SpecSet,
     cases: Sequence[Case],
     baseline: Baseline,
     out: TextIO,
     err: TextIO,
 ) -> int:
-    from conformance.reporting import ConsoleProgress, ReportWriter, print_summary
-
-    report_dir = Path(getattr(args, "report_dir", None) or "conformance-report")
+    report_dir = config.report_dir if config.report_dir is not None else DEFAULT_REPORT_DIR
     try:
         report_dir.mkdir(parents=True, exist_ok=True)
     except OSError as error:
@@ -305,12 +264,12 @@ def _live_run(
         ) from None
 
     target_context: contextlib.AbstractContextManager[Target]
-    if getattr(args, "target", None) is None:
+    if config.target is None:
         target_context = bundled_emulator()
     else:
-        target_context = contextlib.nullcontext(_target_from_args(args))
+        target_context = contextlib.nullcontext(_given_target(config))
     with target_context as target:
-        options = _options(args, target.emulated)
+        options = config.run_options(emulated=target.emulated)
         writer = ReportWriter(report_dir)
         runner = Runner(
             specs=specs,
@@ -321,8 +280,8 @@ def _live_run(
             listeners=[writer],
         )
         record = runner.new_record(cases)
-        record.select = getattr(args, "select", None)
-        record.baseline = str(args.baseline) if getattr(args, "baseline", None) is not None else None
+        record.select = config.select
+        record.baseline = str(config.baseline) if config.baseline is not None else None
         try:
             with _sigterm_interrupts():
                 unreachable = runner.connect()
