@@ -42,6 +42,7 @@ class RunMemory:
         self._lock = threading.Lock()
         self._blockers: dict[str, Blocker] = {}
         self._once: set[str] = set()
+        self._numbers: dict[str, int] = {}
         self.barrier = BarrierMode.SYNC
         self.banner_missing = False
         self.failed_probes = 0  # liveness probes in a row that got no answer at all
@@ -67,6 +68,14 @@ class RunMemory:
         """True once ``key`` was passed to :meth:`first_time`."""
         with self._lock:
             return key in self._once
+
+    def next_number(self, series: str, first: int) -> int:
+        """The next number of ``series`` in this run, counting from ``first``: ids that the endpoint
+        must see only once per run (checkpoints), counted per run so that every run starts afresh."""
+        with self._lock:
+            value = self._numbers.get(series, first)
+            self._numbers[series] = value + 1
+            return value
 
     @property
     def blockers(self) -> dict[str, Blocker]:

@@ -156,7 +156,7 @@ class Driver:
     def __init__(self, ctx: CaseContext) -> None:
         self.ctx = ctx
         self.specs: SpecSet = ctx.specs
-        selection = getattr(ctx.options, "checks", None)
+        selection = ctx.options.checks
         self._selection = None if selection is None else select_checks(selection)
 
     # ------------------------------------------------------------------ time

@@ -154,7 +154,7 @@ def queue_cleared(driver: Driver) -> None:
     planner = MotionPlanner(driver)
     start = planner.joints()
     driver.await_reply("PauseMotion()", {2042}, REPLY_WAIT_S)
-    number = next_checkpoint()
+    number = next_checkpoint(driver)
     mark = driver.control.mark()
     driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joint_target()) + ")")
     driver.exchange(f"SetCheckpoint({number})")
@@ -193,7 +193,7 @@ def refused_checkpoint_discarded(driver: Driver) -> None:
     """ERRATA-R-11: a SetCheckpoint refused with [1011] in error mode is a checkpoint that will never be
     reached, so [3040][n] follows the [1011] (DR › GetCheckpointDiscarded; §3.3.1 refuses it)."""
     code = driver.specs.codes[3040]
-    number = next_checkpoint()
+    number = next_checkpoint(driver)
     enter_error_mode(driver)
     try:
         mark = driver.control.mark()

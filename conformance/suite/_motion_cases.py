@@ -102,7 +102,7 @@ def checkpoints_in_order(driver: Driver, planner: MotionPlanner) -> None:
     home = planner.joints()
     for target in (planner.joint_target(), home, planner.joint_target()):
         driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in target) + ")")
-        number = next_checkpoint()
+        number = next_checkpoint(driver)
         numbers.append(number)
         driver.exchange(f"SetCheckpoint({number})")
     planner.moved = True
@@ -127,7 +127,7 @@ def cleared_checkpoints(driver: Driver, planner: MotionPlanner) -> None:
     driver.await_reply("PauseMotion()", {2042}, REPLY_WAIT_S)
     mark = driver.control.mark()
     target = planner.joint_target()
-    numbers = [next_checkpoint(), next_checkpoint()]
+    numbers = [next_checkpoint(driver), next_checkpoint(driver)]
     driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in target) + ")")
     for number in numbers:
         driver.exchange(f"SetCheckpoint({number})")
@@ -158,7 +158,7 @@ def pause_keeps_queue(driver: Driver, planner: MotionPlanner) -> None:
         status_after_command, driver.status_message(), {"pm": 1}, pause.id, pause.section, "PauseMotion"
     )
     mark = driver.control.mark()
-    number = next_checkpoint()
+    number = next_checkpoint(driver)
     driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joint_target()) + ")")
     driver.exchange(f"SetCheckpoint({number})")
     planner.moved = True
@@ -230,7 +230,7 @@ def queued_setting_waits(driver: Driver, planner: MotionPlanner) -> None:
         driver.ctx.skip("GetTrf gave no TRF to restore")
     start = planner.pose()
     changed = [trf[0], trf[1], trf[2] + 5.0, trf[3]]
-    number = next_checkpoint()
+    number = next_checkpoint(driver)
     driver.await_reply("PauseMotion()", {2042}, REPLY_WAIT_S)
     try:
         driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joints()) + ")")
@@ -277,7 +277,7 @@ def instantaneous_setting_immediate(driver: Driver, planner: MotionPlanner) -> N
     reply = driver.exchange("GetTimeScaling()").message
     previous = values_of(reply)[0] if reply is not None and reply.code == 2015 and reply.body else "100"
     wanted = "50" if float(previous) != 50 else "60"
-    number = next_checkpoint()
+    number = next_checkpoint(driver)
     driver.await_reply("PauseMotion()", {2042}, REPLY_WAIT_S)
     try:
         driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joints()) + ")")

@@ -8,7 +8,6 @@ velocity-mode commands use 1 °/s or 1 mm/s for the velocity timeout only. Compl
 
 from __future__ import annotations
 
-import itertools
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
@@ -28,8 +27,8 @@ JOINT_NAMES = ("theta1", "theta2", "d3", "theta4")
 STEP = 2.0
 #: Kept away from each joint limit.
 MARGIN = 5.0
-#: Checkpoint ids the suite uses (MC › SetCheckpoint: 1–8,000).
-_CHECKPOINTS = itertools.count(7001)
+#: Checkpoint ids the suite uses, counted per run (MC › SetCheckpoint: 1–8,000).
+FIRST_CHECKPOINT, LAST_CHECKPOINT = 7001, 8000
 MOTION_WAIT_S = WAIT_SECONDS[Wait.MOTION]
 #: The set-up goal of every case that waits for the end of a move (RunMemory).
 CHECKPOINT_GOAL = "checkpoints-reached"
@@ -43,9 +42,10 @@ WORKING_ELBOW = 20.0
 WORKING_D3 = -20.0
 
 
-def next_checkpoint() -> int:
-    value = next(_CHECKPOINTS)
-    if value > 8000:
+def next_checkpoint(driver: Driver) -> int:
+    """A checkpoint id not used before in this run (the run's memory counts them)."""
+    value = driver.ctx.memory.next_number("checkpoint", FIRST_CHECKPOINT)
+    if value > LAST_CHECKPOINT:
         raise SuiteError("the suite ran out of checkpoint ids")
     return value
 
@@ -124,7 +124,7 @@ class MotionPlanner:
         if name == "Delay":
             return ["0.01"]
         if name == "SetCheckpoint":
-            return [str(next_checkpoint())]
+            return [str(next_checkpoint(self.driver))]
         if name.startswith("Move"):
             return ["0"] * len(command.args)
         from conformance.suite._arguments import valid_args
@@ -161,7 +161,7 @@ class MotionPlanner:
         """Queue a checkpoint and wait until the robot reports it reached ([3030][n])."""
         ctx = self.driver.ctx
         ctx.check_blocked(CHECKPOINT_GOAL)
-        number = next_checkpoint()
+        number = next_checkpoint(self.driver)
         mark = self.driver.send(f"SetCheckpoint({number})")
         # Leave enough of the case's budget to ask the robot's state when the checkpoint does not come.
         reserve = ctx.options.scaled(2 * WAIT_SECONDS[Wait.REPLY])

@@ -3,11 +3,13 @@ arguments; replies told from background messages; a transcript re-judged offline
 
 from __future__ import annotations
 
-from conformance.engine import CASE_MARKERS
+import pytest
+
+from conformance.engine import CASE_MARKERS, RunMemory, RunOptions
 from conformance.protocol import RobotMessage
 from conformance.suite import collect_cases
 from conformance.suite._arguments import invalid_values, valid_args, wrong_arity
-from conformance.suite._driver import ASYNCHRONOUS_CODES, pick_reply
+from conformance.suite._driver import ASYNCHRONOUS_CODES, Driver, pick_reply
 from conformance.transport import ReceivedMessage
 from mutants.harness import specs
 
@@ -89,7 +91,7 @@ def test_a_recorded_transcript_is_re_judged_offline() -> None:
     from conformance.transcript import TranscriptEntry
 
     reported: list[Finding] = []
-    ctx = SimpleNamespace(specs=specs(), options=SimpleNamespace(), report=lambda *f: reported.extend(f))
+    ctx = SimpleNamespace(specs=specs(), options=RunOptions(), report=lambda *f: reported.extend(f))
     entries = [
         TranscriptEntry(1.0, "monitor", "rx", b"[3000][Connected to MCS500 R1 v11.1.4]\x00", 10001, 7),
         TranscriptEntry(1.1, "monitor", "rx", b"[2007][1, 1,0,0,0,1,1]\x00[2230][15000]\x00", 10001, 7),
@@ -99,3 +101,33 @@ def test_a_recorded_transcript_is_re_judged_offline() -> None:
     assert {3000, 2007, 2230} <= codes
     deviations = {f.requirement for f in reported if isinstance(f, Deviation)}
     assert {"PROTO-MONITOR-NO-BLANKS", "PROTO-MESSAGE-NUL"} <= deviations
+
+
+def test_checkpoint_ids_are_counted_per_run_so_every_run_starts_from_the_same_id() -> None:
+    from types import SimpleNamespace
+
+    from conformance.suite._motion_plan import FIRST_CHECKPOINT, next_checkpoint
+
+    def driver_of_a_new_run() -> Driver:
+        return SimpleNamespace(ctx=SimpleNamespace(memory=RunMemory()))  # type: ignore[return-value]
+
+    first_run, second_run = driver_of_a_new_run(), driver_of_a_new_run()
+    assert [next_checkpoint(first_run) for _ in range(3)] == [
+        FIRST_CHECKPOINT,
+        FIRST_CHECKPOINT + 1,
+        FIRST_CHECKPOINT + 2,
+    ]
+    assert next_checkpoint(second_run) == FIRST_CHECKPOINT
+
+
+def test_a_run_that_uses_up_its_checkpoint_ids_is_a_suite_error_not_a_deviation() -> None:
+    from types import SimpleNamespace
+
+    from conformance.engine import SuiteError
+    from conformance.suite._motion_plan import FIRST_CHECKPOINT, LAST_CHECKPOINT, next_checkpoint
+
+    driver: Driver = SimpleNamespace(ctx=SimpleNamespace(memory=RunMemory()))  # type: ignore[assignment]
+    for _ in range(LAST_CHECKPOINT - FIRST_CHECKPOINT + 1):
+        next_checkpoint(driver)
+    with pytest.raises(SuiteError, match="ran out of checkpoint ids"):
+        next_checkpoint(driver)
