@@ -33,15 +33,6 @@ def _meca_conformance(*args: str, cwd: Path, timeout: float = 180) -> subprocess
     )
 
 
-@pytest.fixture(scope="module")
-def suite_available() -> None:
-    suite = pytest.importorskip("conformance.suite", reason="the suite (conformance.suite) is not there yet")
-    emulator = pytest.importorskip("conformance.emulator", reason="the emulator is not there yet")
-    if not hasattr(suite, "collect_cases") or not hasattr(emulator, "EmulatorThread"):
-        pytest.skip("the suite or the emulator is not complete yet")
-
-
-@pytest.mark.usefixtures("suite_available")
 def test_a_quick_run_against_the_bundled_emulator_exits_0_with_no_deviation(tmp_path: Path) -> None:
     started = time.monotonic()
     completed = _meca_conformance("run", "--profile", "quick", "--report-dir", "tmp", cwd=tmp_path)
@@ -61,7 +52,6 @@ def test_a_quick_run_against_the_bundled_emulator_exits_0_with_no_deviation(tmp_
     assert elapsed < 90, f"the quick run took {elapsed:.0f} s"
 
 
-@pytest.mark.usefixtures("suite_available")
 def test_list_and_dry_run_of_the_real_suite_connect_to_nothing(tmp_path: Path) -> None:
     listed = _meca_conformance("run", "--list", cwd=tmp_path)
     assert listed.returncode == 0, listed.stderr
@@ -75,7 +65,6 @@ def test_list_and_dry_run_of_the_real_suite_connect_to_nothing(tmp_path: Path) -
     assert not (tmp_path / "r").exists()
 
 
-@pytest.mark.usefixtures("suite_available")
 def test_against_a_target_without_allow_motion_no_motion_command_goes_over_the_wire(tmp_path: Path) -> None:
     from scapy.all import TCP, rdpcap
 
