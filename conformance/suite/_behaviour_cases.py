@@ -46,18 +46,6 @@ DEACTIVATION_SETTINGS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("SetVelTimeout", ("0.2",)),
     ("SetTrf", ("1", "2", "3", "4")),
 )
-#: Robot-profile setting names of the setters whose default the profile gives (specs/robots).
-PROFILE_SETTINGS = {
-    "SetJointVel": "joint_vel",
-    "SetJointAcc": "joint_acc",
-    "SetCartLinVel": "cart_lin_vel",
-    "SetCartAngVel": "cart_ang_vel",
-    "SetCartAcc": "cart_acc",
-    "SetBlending": "blending",
-    "SetVelTimeout": "vel_timeout",
-    "SetTimeScaling": "time_scaling",
-    "SetRecoveryMode": "recovery_mode",
-}
 #: Boot settings changed before the reboot (initialised at every boot, §3.1.5).
 BOOT_SETTINGS: tuple[tuple[str, tuple[str, ...]], ...] = (("SetTimeScaling", ("50",)),)
 #: The name a persistent setting gets across the reboot (CC › SetRobotName: letters, digits, hyphens).
@@ -70,9 +58,19 @@ RECOVERY_REQUEST = "100"
 FLOOD_PROFILES = frozenset({"standard", "thorough"})
 
 
+def _profile_setting(command: CommandSpec) -> str | None:
+    """The robot-profile setting of a one-argument setter: its argument's ``profile: settings.<key>``
+    in commands.yaml (``SetJointVel`` → ``joint_vel``), or None."""
+    if len(command.args) != 1:
+        return None
+    reference = command.args[0].profile or ""
+    section, _, key = reference.partition(".")
+    return key if section == "settings" and key and "." not in key else None
+
+
 def _default(specs: SpecSet, command: CommandSpec) -> list[str] | None:
     """The default of a setter: the robot profile's, else commands.yaml's ``default`` (None: not stated)."""
-    key = PROFILE_SETTINGS.get(command.name)
+    key = _profile_setting(command)
     profile = specs.robot.settings.get(key) if key is not None else None
     if profile is not None and isinstance(profile.default, int | float):
         return [number_text(profile.default)]
