@@ -206,7 +206,6 @@ class CaseContext:
         self.deviations: list[Deviation] = []
         self.notes: list[Note] = []
         self.exercised: set[str] = set()
-        self.released_control = False
 
     # ------------------------------------------------------------------ time
     def remaining(self) -> float:
@@ -291,7 +290,6 @@ class CaseContext:
     def release_control(self) -> None:
         """Close the shared session (for cases about connection rules); the next case reconnects."""
         self._check_alive()
-        self.released_control = True
         self._session.drop()
 
     def _own(self, channel: Any) -> Any:

@@ -54,9 +54,6 @@ class MotionGuard:
                     )
             self._pending = pieces[-1][-256:]
 
-    def refuses(self, name: str) -> bool:
-        return not self.allowed and name.lower() in self.motion_commands
-
 
 def _command_name(piece: bytes) -> str | None:
     match = _NAME.match(piece)

@@ -76,8 +76,3 @@ class RunMemory:
             value = self._numbers.get(series, first)
             self._numbers[series] = value + 1
             return value
-
-    @property
-    def blockers(self) -> dict[str, Blocker]:
-        with self._lock:
-            return dict(self._blockers)
