@@ -176,30 +176,19 @@ OPTION_NAMES = {
 
 def run_config(args: argparse.Namespace) -> RunConfig:
     """The run that ``meca-conformance run …`` asks for (raises ConfigError on a bad value)."""
-    from conformance.app import RunConfig
-    from conformance.engine import Profile
-
-    return RunConfig(
-        target=args.target,
-        control_port=args.control_port,
-        monitor_port=args.monitor_port,
-        stimulus_port=args.stimulus_port,
-        report_dir=args.report_dir,
-        profile=Profile(args.profile),
-        seed=args.seed,
-        allow_motion=args.allow_motion,
-        velocity_percent=args.velocity,
-        max_duration_s=args.max_duration,
-        baseline=args.baseline,
-        select=args.select,
-        list_only=args.list,
-        dry_run=args.dry_run,
-        specs_dir=args.specs,
-    )
+    return _config(args, seed=args.seed, velocity=args.velocity, select=args.select)
 
 
 def replay_config(args: argparse.Namespace) -> RunConfig:
     """The run that ``meca-conformance replay …`` asks for (its cases are the transcripts)."""
+    return _config(args)
+
+
+def _config(
+    args: argparse.Namespace, *, seed: int = 0, velocity: float | None = None, select: str | None = None
+) -> RunConfig:
+    """The options ``run`` and ``replay`` share, and those of ``run`` only (``replay`` has no seed,
+    velocity or selection: its transcripts say what to send)."""
     from conformance.app import RunConfig
     from conformance.engine import Profile
 
@@ -210,9 +199,12 @@ def replay_config(args: argparse.Namespace) -> RunConfig:
         stimulus_port=args.stimulus_port,
         report_dir=args.report_dir,
         profile=Profile(args.profile),
+        seed=seed,
         allow_motion=args.allow_motion,
+        velocity_percent=velocity,
         max_duration_s=args.max_duration,
         baseline=args.baseline,
+        select=select,
         list_only=args.list,
         dry_run=args.dry_run,
         specs_dir=args.specs,

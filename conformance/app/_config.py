@@ -12,7 +12,14 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from conformance.checks import select_checks
-from conformance.engine import Profile, RunOptions, SelectionError, compile_selection, velocity_percent
+from conformance.engine import (
+    Profile,
+    RunOptions,
+    SelectionError,
+    Target,
+    compile_selection,
+    velocity_percent,
+)
 
 #: TCP ports (the stimulus port too): 0 is allowed and means "let the system choose" (tests).
 _PORT_RANGE = range(0, 65536)
@@ -107,6 +114,19 @@ class RunConfig:
             return None
         includes = list(self.checks) if self.checks is not None else ["all"]
         return select_checks([*includes, *(f"-{name}" for name in self.exclude_checks)])
+
+    def given_target(self) -> Target:
+        """The endpoint ``target`` names; only for a run that has one (``None`` is the bundled emulator,
+        whose ports are known when it starts: ``app.bundled_emulator``)."""
+        if self.target is None:
+            raise ValueError("the run has no --target: its target is the bundled emulator")
+        return Target(
+            host=self.target,
+            control_port=self.control_port,
+            monitor_port=self.monitor_port,
+            stimulus_port=self.stimulus_port,
+            emulated=False,
+        )
 
     def run_options(self, *, emulated: bool) -> RunOptions:
         """The engine's options for a run against a target that is (or is not) the bundled emulator."""

@@ -132,7 +132,7 @@ def write_refusal_report(config: RunConfig, message: str, err: TextIO) -> None:
     if config.target is None:
         target = Target("127.0.0.1", 0, 0, stimulus_port=None, emulated=True)
     else:
-        target = _given_target(config)
+        target = config.given_target()
     record = RunRecord(specs=None, target=target, options=RunOptions(), recorder=Recorder())
     record.error = message
     record.finished_monotonic = record.started_monotonic
@@ -149,18 +149,6 @@ def _print_list(cases: Sequence[Case], out: TextIO) -> None:
 
 
 # -------------------------------------------------------------------------------------------------- dry run
-
-
-def _given_target(config: RunConfig) -> Target:
-    """The endpoint ``config.target`` names (not the bundled emulator)."""
-    assert config.target is not None
-    return Target(
-        host=config.target,
-        control_port=config.control_port,
-        monitor_port=config.monitor_port,
-        stimulus_port=config.stimulus_port,
-        emulated=False,
-    )
 
 
 @contextlib.contextmanager
@@ -201,7 +189,7 @@ def _dry_run_cases(config: RunConfig, specs: SpecSet, cases: Sequence[Case], out
         # The bundled emulator is not started: its ports would be chosen at start, so show placeholders.
         target = Target("127.0.0.1", 0, 0, stimulus_port=0, emulated=True)
     else:
-        target = _given_target(config)
+        target = config.given_target()
     options = config.run_options(emulated=target.emulated)
     log = DryLog()
     runner = Runner(specs=specs, target=target, options=options, factory=DryChannelFactory(log))
@@ -267,7 +255,7 @@ def _live_run(
     if config.target is None:
         target_context = bundled_emulator()
     else:
-        target_context = contextlib.nullcontext(_given_target(config))
+        target_context = contextlib.nullcontext(config.given_target())
     with target_context as target:
         options = config.run_options(emulated=target.emulated)
         writer = ReportWriter(report_dir)

@@ -37,13 +37,7 @@ class CaseSession:
     def _target(self) -> Target:
         if self.config.target is None:
             return self._stack.enter_context(bundled_emulator())
-        return Target(
-            host=self.config.target,
-            control_port=self.config.control_port,
-            monitor_port=self.config.monitor_port,
-            stimulus_port=self.config.stimulus_port,
-            emulated=False,
-        )
+        return self.config.given_target()
 
     def _start(self) -> Runner:
         target = self._target()

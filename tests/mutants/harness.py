@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import fnmatch
-from collections.abc import Iterable, Iterator
-from contextlib import contextmanager
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
-from conformance.emulator import EmulatorConfig, EmulatorThread
-from conformance.engine import CaseResult, Outcome, Runner, RunOptions, Target, TransportChannelFactory
+from conformance.app import bundled_emulator
+from conformance.engine import CaseResult, Outcome, Runner, RunOptions, TransportChannelFactory
 from conformance.engine._options import DEFAULT_EMULATOR_VELOCITY_PERCENT, Profile
 from conformance.spec import SpecSet, load_specs
 from conformance.suite import collect_cases
@@ -51,20 +50,8 @@ class Verdicts:
         return "\n".join(lines)
 
 
-@contextmanager
-def emulator(**config: Any) -> Iterator[Target]:
-    thread = EmulatorThread(EmulatorConfig(**config))
-    thread.start()
-    try:
-        yield Target(
-            host="127.0.0.1",
-            control_port=thread.control_port,
-            monitor_port=thread.monitor_port,
-            stimulus_port=thread.stimulus_port,
-            emulated=True,
-        )
-    finally:
-        thread.stop()
+#: The reference emulator (or a mutant: ``robot_class=…``) on free loopback ports, as a run's target.
+emulator = bundled_emulator
 
 
 def run_cases(patterns: Iterable[str], time_scale: float | None = None, **config: Any) -> Verdicts:
