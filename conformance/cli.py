@@ -271,6 +271,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         sys.stderr.write("meca-conformance: interrupted\n")
         return EXIT_USAGE
+    except BrokenPipeError:
+        # The reader of stdout went away (``--list | head``). Python's recipe: point stdout at devnull so
+        # the interpreter's final flush does not fail again. A listing the reader cut short lost nothing;
+        # any other command could not say what it did, which is an error of the run, not of the endpoint.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        if getattr(args, "list", False) or getattr(args, "dry_run", False):
+            return EXIT_OK
+        sys.stderr.write("meca-conformance: error: standard output was closed\n")
+        return EXIT_USAGE
     except Exception as error:  # the last line of defence: one line, exit 2
         if os.environ.get("MECA_CONFORMANCE_DEBUG"):
             raise

@@ -63,3 +63,18 @@ def test_every_help_text_prints_and_exits_0(args: tuple[str, ...]) -> None:
     result = run_cli(*args)
     assert result.returncode == 0, result.stderr
     assert result.stdout.startswith("usage:")
+
+
+def test_a_listing_cut_short_by_its_reader_ends_quietly_with_exit_0() -> None:
+    # ``meca-conformance run --list | head -1``: the reader closes the pipe after one line.
+    process = subprocess.Popen(
+        [sys.executable, "-m", "conformance", "run", "--list"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
+    assert process.stdout is not None and process.stderr is not None
+    first = process.stdout.readline()
+    process.stdout.close()
+    error = process.stderr.read().decode()
+    assert process.wait(timeout=60) == 0, error
+    assert first.startswith(b"PROTO-") and error == ""
