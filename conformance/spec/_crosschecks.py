@@ -13,7 +13,7 @@ from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from conformance.protocol import decode_payload
+from conformance.protocol import decode_payload, parse_command
 from conformance.spec._model import (
     ArgSpec,
     CodeSpec,
@@ -26,6 +26,16 @@ from conformance.spec._model import (
     command_name_of,
 )
 from conformance.spec._problems import RULES, Problem
+from conformance.spec._states import (
+    STATUS_VARIABLES,
+    ArgValue,
+    Condition,
+    Contains,
+    EffectClause,
+    State,
+    StateModel,
+    StatesSpec,
+)
 from conformance.spec._vocabulary import SAFETY_SECTIONS, STIMULUS_COMMANDS
 
 CODES = "codes.yaml"
@@ -33,6 +43,7 @@ COMMANDS = "commands.yaml"
 SAFETY = "safety.yaml"
 PROTOCOL = "protocol.yaml"
 ERRATA = "errata.yaml"
+STATES = "states.yaml"
 
 
 @dataclass(frozen=True)
@@ -46,6 +57,7 @@ class SpecParts:
     errata: tuple[Erratum, ...]
     robots: Mapping[str, RobotProfile]  # model -> profile
     raw: Mapping[str, Any]  # file name relative to the spec directory -> loaded YAML
+    states: StatesSpec
 
     def requirement_ids(self) -> Iterator[tuple[str, str]]:
         """(id, file) of every requirement, in file order."""
@@ -535,6 +547,303 @@ def _sequence_payload_fits(parts: SpecParts) -> Iterator[Problem]:
                         f"{where} expect: [{message.code}][{','.join(message.payload)}] does not fit "
                         f"{code.id}'s payload: " + "; ".join(str(issue) for issue in issues),
                     )
+
+
+# --------------------------------------------------------------------------------------------------
+# states.yaml (the state machine) against itself and the other files
+# --------------------------------------------------------------------------------------------------
+def _command_names(states: StatesSpec) -> Iterator[tuple[str, str]]:
+    """(command name, where) for every command states.yaml names, in file order."""
+    for group in states.groups:
+        for name in group.commands:
+            yield name, f"group {group.id}"
+    for entry in states.entries:
+        yield entry.name, "an entry"
+
+
+@_rule("states-commands-covered")
+def _states_commands_covered(parts: SpecParts) -> Iterator[Problem]:
+    # Every command resolves to an explicit precondition and effect: no catch-all default, so that a
+    # command added to commands.yaml must be placed (and its requires agree, see below).
+    known = {command.name for command in parts.commands}
+    named: dict[str, str] = {}
+    for name, where in _command_names(parts.states):
+        if name not in known:
+            yield Problem(STATES, name, "states-commands-covered", f"{where} names {name}: not in {COMMANDS}")
+        elif name in named:
+            yield Problem(
+                STATES, name, "states-commands-covered", f"named by {named[name]} and again by {where}"
+            )
+        else:
+            named[name] = where
+    for command in parts.commands:
+        if command.name not in named:
+            yield Problem(
+                STATES,
+                command.name,
+                "states-commands-covered",
+                f"{command.name} of {COMMANDS} is in no group and has no entry",
+            )
+
+
+@_rule("states-stimuli-covered")
+def _states_stimuli_covered(parts: SpecParts) -> Iterator[Problem]:
+    seen: set[tuple[str, str | None]] = set()
+    words: set[str] = set()
+    for rule in parts.states.stimuli:
+        label = " ".join((rule.stimulus, *rule.args[:1]))
+        if rule.stimulus not in STIMULUS_COMMANDS:
+            yield Problem(
+                STATES,
+                label,
+                "states-stimuli-covered",
+                f"{rule.stimulus!r} is not one of {', '.join(STIMULUS_COMMANDS)}",
+            )
+        words.add(rule.stimulus)
+        for arg in rule.args or (None,):
+            if (rule.stimulus, arg) in seen:
+                shown = f"{rule.stimulus} {arg}" if arg is not None else rule.stimulus
+                yield Problem(STATES, label, "states-stimuli-covered", f"{shown!r} has two rules")
+            seen.add((rule.stimulus, arg))
+    for word in STIMULUS_COMMANDS:
+        if word not in words:
+            yield Problem(STATES, word, "states-stimuli-covered", f"stimulus {word!r} has no rule")
+
+
+@_rule("states-variables-documented")
+def _states_variables_documented(parts: SpecParts) -> Iterator[Problem]:
+    # A variable the protocol does not show could not be observed by the suite nor set by a client.
+    codes = {code.code: code for code in parts.codes}
+    commands = {command.name: command for command in parts.commands}
+    for variable in parts.states.variables:
+        doc = variable.documented_by
+        problem = None
+        if doc.command is not None:
+            command = commands.get(doc.command)
+            if command is None:
+                problem = f"documented_by: {doc.command} is not in {COMMANDS}"
+            elif doc.arg not in {arg.name for arg in command.args}:
+                problem = f"documented_by: {doc.command} has no argument {doc.arg}"
+        elif doc.code is not None:
+            code = codes.get(doc.code)
+            if code is None:
+                problem = f"documented_by: {doc.code} is not in {CODES}"
+            elif doc.field is not None and doc.field not in code.payload.fields:
+                fields = list(code.payload.fields)
+                problem = f"documented_by: [{doc.code}] has no field {doc.field} (fields: {fields})"
+        if variable.name in STATUS_VARIABLES and (doc.code, doc.field) != (2007, variable.name):
+            problem = f"{variable.name} is a [2007] field: documented_by must be [2007] field {variable.name}"
+        if problem is not None:
+            yield Problem(STATES, variable.name, "states-variables-documented", problem)
+
+
+def _clauses(states: StatesSpec) -> Iterator[tuple[str, str | None, EffectClause]]:
+    """(entry label, command name or None, clause) for every effect clause."""
+    for group in states.groups:
+        for clause in group.effect:
+            yield f"group {group.id}", None, clause
+    for entry in states.entries:
+        for clause in entry.effect:
+            yield entry.name, entry.name, clause
+    for rule in states.stimuli:
+        for clause in rule.effect:
+            yield " ".join((rule.stimulus, *rule.args[:1])), None, clause
+
+
+@_rule("states-references")
+def _states_references(parts: SpecParts) -> Iterator[Problem]:
+    states = parts.states
+    rule = "states-references"
+    variables = {}
+    for variable in states.variables:
+        if variable.name in variables:
+            yield Problem(STATES, variable.name, rule, f"variable {variable.name} is declared twice")
+        variables[variable.name] = variable
+    guards = {}
+    for guard in states.guards:
+        if guard.id in guards:
+            yield Problem(STATES, guard.id, rule, f"guard {guard.id} is declared twice")
+        guards[guard.id] = guard
+    commands = {command.name: command for command in parts.commands}
+    codes = {code.code for code in parts.codes}
+
+    def check_condition(label: str, key: str, condition: Condition) -> Iterator[Problem]:
+        for name, wanted in condition.items():
+            variable = variables.get(name)
+            if variable is None:
+                yield Problem(STATES, label, rule, f"{key}: {name} is no variable")
+                continue
+            if isinstance(wanted, Contains) != (variable.kind == "names"):
+                yield Problem(STATES, label, rule, f"{key}: {name} is a {variable.kind} variable")
+                continue
+            allowed = variable.values
+            listed = (
+                wanted if isinstance(wanted, tuple) else () if isinstance(wanted, Contains) else (wanted,)
+            )
+            for value in listed:
+                if allowed is not None and value not in allowed:
+                    yield Problem(STATES, label, rule, f"{key}: {name} takes {list(allowed)}, not {value}")
+
+    def check_clause(label: str, command: str | None, clause: EffectClause) -> Iterator[Problem]:
+        yield from check_condition(label, "when", clause.when)
+        arg_names = {arg.name for arg in commands[command].args} if command in commands else None
+        for key, changes in (("set", clause.set), ("add", clause.add), ("remove", clause.remove)):
+            for name, value in changes.items():
+                variable = variables.get(name)
+                if variable is None:
+                    yield Problem(STATES, label, rule, f"{key}: {name} is no variable")
+                    continue
+                if (key == "set") == (variable.kind == "names"):
+                    yield Problem(STATES, label, rule, f"{key}: {name} is a {variable.kind} variable")
+                if isinstance(value, ArgValue):
+                    if arg_names is None or value.arg not in arg_names:
+                        yield Problem(
+                            STATES,
+                            label,
+                            rule,
+                            f"{key}: {name} from argument {value.arg}, which "
+                            f"{command or 'this rule'} does not have",
+                        )
+                    if value.else_setting is not None and value.else_setting not in commands:
+                        yield Problem(
+                            STATES,
+                            label,
+                            rule,
+                            f"{key}: else_setting {value.else_setting} is not in {COMMANDS}",
+                        )
+                elif variable.values is not None and value not in variable.values:
+                    yield Problem(
+                        STATES, label, rule, f"set: {name} takes {list(variable.values)}, not {value}"
+                    )
+
+    for guard in states.guards:
+        yield from check_condition(guard.id, "when", guard.when)
+        yield from check_condition(guard.id, "only_when", guard.only_when)
+        for text in (*guard.setup, *guard.release):
+            if command_name_of(text) not in commands:
+                yield Problem(
+                    STATES, guard.id, rule, f"{text!r}: {command_name_of(text)} is not in {COMMANDS}"
+                )
+    for label, command, clause in _clauses(states):
+        yield from check_clause(label, command, clause)
+    uses = [(f"group {g.id}", g.guards) for g in states.groups] + [(e.name, e.guards) for e in states.entries]
+    for label, used in uses:
+        for use in used:
+            if use.guard not in guards:
+                yield Problem(STATES, label, rule, f"guards: {use.guard} is no guard")
+            if use.code is not None and use.code not in codes:
+                yield Problem(STATES, label, rule, f"guards: code {use.code} is not in {CODES}")
+    for entry in states.entries:
+        for text in entry.undo:
+            if command_name_of(text) not in commands:
+                yield Problem(
+                    STATES, entry.name, rule, f"undo {text!r}: {command_name_of(text)} is not in {COMMANDS}"
+                )
+    for guard in states.guards:
+        if guard.code not in codes:
+            yield Problem(STATES, guard.id, rule, f"code {guard.code} is not in {CODES}")
+    for event in states.events:
+        if event.code not in codes:
+            yield Problem(STATES, f"event {event.code}", rule, f"code {event.code} is not in {CODES}")
+        if event.reports is not None and event.reports not in variables:
+            yield Problem(STATES, f"event {event.code}", rule, f"reports: {event.reports} is no variable")
+
+
+@_rule("states-agree-with-commands")
+def _states_agree_with_commands(parts: SpecParts) -> Iterator[Problem]:
+    # commands.yaml's `requires` and `errors` and states.yaml's guards state one fact twice: each
+    # command's guards must state exactly its requires, and answer with a code its page lists.
+    model = StateModel(parts.states, {command.name: command for command in parts.commands})
+    for command in parts.commands:
+        resolved = model.rule(command.name)
+        if resolved is None:
+            continue  # states-commands-covered
+        stated = {guard.requires for guard, _ in resolved.guards if guard.requires is not None}
+        required = set(command.requires) - {"any"}
+        where = f"{resolved.source} ({STATES})"
+        if stated != required:
+            yield Problem(
+                COMMANDS,
+                command.id,
+                "states-agree-with-commands",
+                f"requires {sorted(required)} but the guards of {where} state {sorted(stated)}",
+            )
+        if command.open or {"requires", "errors"} & set(command.open_keys):
+            continue
+        arg_names = {arg.name for arg in command.args}
+        for guard, code in resolved.guards:
+            if guard.args and not set(guard.args) & arg_names:
+                continue  # an argument guard on a command without that argument never fires
+            if code not in command.errors and code not in command.emits:
+                yield Problem(
+                    COMMANDS,
+                    command.id,
+                    "states-agree-with-commands",
+                    f"guard {guard.id} of {where} answers [{code}], not among errors {list(command.errors)}",
+                )
+
+
+def _normal_state(model: StateModel) -> State:
+    # safety.yaml's header: before set-up the robot is activated, not in error, not paused, no stop,
+    # the key on Automatic (the boot state otherwise).
+    return model.with_values(model.boot_state(), **{"as": 1, "hs": 1})
+
+
+@_rule("states-agree-with-safety")
+def _states_agree_with_safety(parts: SpecParts) -> Iterator[Problem]:
+    # Run each sequence's set-up and steps through the model: a refusal it states must be the code the
+    # model gives in that state, and a [2007] field a step's own effect writes must have the stated value.
+    model = StateModel(parts.states, {command.name: command for command in parts.commands})
+    for sequence in parts.sequences:
+        state = _normal_state(model)
+        for part in ("setup", "steps"):
+            for index, step in enumerate(getattr(sequence, part)):
+                where = f"{part}[{index}]"
+                written: set[str] = set()
+                before = state
+                if step.stimulus is not None:
+                    word, *rest = step.stimulus.split()
+                    stimulus = model.stimulus_rule(word, rest[0] if rest else None)
+                    if stimulus is not None:
+                        for clause in model.matched_clauses(stimulus.effect, before):
+                            written.update(model.variables if clause.boot else clause.written())
+                    state = model.stimulate(word, before, rest[0] if rest else None)
+                if step.send is not None:
+                    name, args = _sent(step.send)
+                    resolved = model.rule(name)
+                    if resolved is not None and model.precondition_failure(name, before, args) is None:
+                        named = dict(zip((arg.name for arg in model.commands[name].args), args, strict=False))
+                        for clause in model.matched_clauses(resolved.effect, before, named):
+                            written.update(model.variables if clause.boot else clause.written())
+                        state = model.apply(name, before, args)
+                for field_name, expected in step.status.items():
+                    if field_name in written and state.get(field_name) != expected:
+                        yield Problem(
+                            SAFETY,
+                            sequence.id,
+                            "states-agree-with-safety",
+                            f"{where} status {field_name}: {expected}, but {STATES} gives "
+                            f"{state.get(field_name)}",
+                        )
+                for refusal in step.refused:
+                    name, args = _sent(refusal.send)
+                    code = model.precondition_failure(name, state, args)
+                    if code != refusal.code:
+                        given = f"[{code}]" if code is not None else "acceptance"
+                        yield Problem(
+                            SAFETY,
+                            sequence.id,
+                            "states-agree-with-safety",
+                            f"{where} refused {refusal.send!r} with [{refusal.code}], but {STATES} "
+                            f"gives {given}",
+                        )
+
+
+def _sent(text: str) -> tuple[str, tuple[str, ...]]:
+    parsed = parse_command(text).command
+    if parsed is None:
+        return command_name_of(text), ()
+    return parsed.name, tuple(parsed.args)
 
 
 def _steps(sequence: SequenceSpec) -> Iterator[tuple[str, Any]]:

@@ -34,6 +34,7 @@ from conformance.spec._model import (
 )
 from conformance.spec._problems import Problem, SpecError
 from conformance.spec._schema import ROBOT_SCHEMA, SCHEMA_OF_FILE, validate_document
+from conformance.spec._states import build_states
 from conformance.spec._yaml import read_yaml
 
 # The model the suite is written for (interfaces.md: "MCS500 first"): SpecSet.robot is its profile.
@@ -148,6 +149,7 @@ def _build_parts(documents: dict[str, Any], robot_files: list[str]) -> tuple[Spe
         errata=tuple(build_erratum(item) for item in documents["errata.yaml"]["errata"]),
         robots=MappingProxyType(robots),
         raw=MappingProxyType(dict(documents)),
+        states=build_states(documents["states.yaml"]),
     )
     return parts, problems
 
@@ -195,4 +197,5 @@ def _assemble(parts: SpecParts, specs_dir: Path) -> SpecSet:
         requirements=MappingProxyType(requirements),
         robots=parts.robots,
         specs_dir=specs_dir,
+        states=parts.states,
     )

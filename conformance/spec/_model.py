@@ -13,6 +13,7 @@ from pathlib import Path
 from types import MappingProxyType
 
 from conformance.protocol import FieldType, PayloadSpec
+from conformance.spec._states import StateModel, StatesSpec
 
 _EMPTY: Mapping[str, object] = MappingProxyType({})
 
@@ -430,6 +431,16 @@ class SpecSet:
     requirements: Mapping[str, Requirement]  # every id of every file
     robots: Mapping[str, RobotProfile] = field(default_factory=lambda: MappingProxyType({}))
     specs_dir: Path | None = None
+    states: StatesSpec = field(default_factory=lambda: StatesSpec((), (), (), (), (), ()))  # states.yaml
+
+    @property
+    def state_model(self) -> StateModel:
+        """The state machine of states.yaml over these commands (built once per SpecSet)."""
+        cached = self.__dict__.get("_state_model")
+        if cached is None:
+            cached = StateModel(self.states, self.commands)
+            self.__dict__["_state_model"] = cached  # not a field: equality and hashing ignore it
+        return cached
 
     def command(self, name: str) -> CommandSpec:
         """The command ``name`` (a leading silent-prefix dash and arguments are ignored)."""

@@ -10,7 +10,8 @@ from types import MappingProxyType
 # so that a user can look the rule up and a test can prove that each one fires (tests/spec).
 RULES: Mapping[str, str] = MappingProxyType(
     {
-        "file-missing": "every spec file exists (codes, commands, safety, protocol, errata, robots/mcs500)",
+        "file-missing": "every spec file exists (codes, commands, safety, protocol, errata, states, "
+        "robots/mcs500)",
         "yaml-syntax": "every file parses as YAML with the safe loader",
         "duplicate-key": "no mapping in a YAML file repeats a key (YAML would silently keep the last one)",
         "schema": "every file validates against its JSON Schema in specs/schema/",
@@ -35,6 +36,17 @@ RULES: Mapping[str, str] = MappingProxyType(
         "needs-declared": "a sequence that uses a stimulus lists it in needs",
         "sequence-payload-fits": "a payload a safety step expects fits its code's payload in codes.yaml",
         "since-step-earlier": "since_step names this or an earlier step; connection and motion only in steps",
+        "states-commands-covered": "states.yaml names every command of commands.yaml once (by a group or "
+        "an entry)",
+        "states-stimuli-covered": "states.yaml has a rule for every stimulus-port command, one per argument",
+        "states-variables-documented": "every states.yaml variable is a documented field: a code's payload "
+        "field, a code, or a command's argument",
+        "states-references": "states.yaml names declared variables, guards, commands, arguments and codes, "
+        "each declared once, with values the variable takes",
+        "states-agree-with-commands": "a command's guards state its commands.yaml requires, with a code "
+        "among its errors (or emits) unless the page leaves it open",
+        "states-agree-with-safety": "run through the model, safety.yaml's refused codes and status fields "
+        "are what states.yaml gives",
     }
 )
 

@@ -27,6 +27,7 @@ SCHEMA_OF_FILE = {
     "safety.yaml": "safety.schema.json",
     "protocol.yaml": "protocol.schema.json",
     "errata.yaml": "errata.schema.json",
+    "states.yaml": "states.schema.json",
 }
 ROBOT_SCHEMA = "robot.schema.json"
 

@@ -29,6 +29,7 @@ SPEC_FILES = (
     "safety.yaml",
     "protocol.yaml",
     "errata.yaml",
+    "states.yaml",
     "robots/mcs500.yaml",
 )
 

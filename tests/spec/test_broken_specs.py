@@ -403,6 +403,81 @@ def test_lint_rejects_a_robot_profile_whose_model_differs_from_its_file_name(spe
     specs.assert_rejected("robots/mcs500.yaml", "model", "robot-model")
 
 
+# ------------------------------------------------------------------------------- states.yaml
+def _group(specs: SpecTree, group_id: str) -> dict[str, Any]:
+    groups: list[dict[str, Any]] = specs.doc("states.yaml")["commands"]["groups"]
+    return next(group for group in groups if group["id"] == group_id)
+
+
+@breaks("states-commands-covered")
+def test_lint_rejects_a_command_that_states_yaml_does_not_place(specs: SpecTree) -> None:
+    group = _group(specs, "ready-for-motion")
+    name = group["commands"].pop(0)
+    problem = specs.assert_rejected("states.yaml", name, "states-commands-covered")
+    assert "in no group" in problem.message
+
+
+@breaks("states-commands-covered")
+def test_lint_rejects_a_command_named_by_two_groups(specs: SpecTree) -> None:
+    _group(specs, "any-state")["commands"].append("MoveJoints")
+    specs.assert_rejected("states.yaml", "MoveJoints", "states-commands-covered")
+
+
+@breaks("states-stimuli-covered")
+def test_lint_rejects_a_stimulus_without_a_rule(specs: SpecTree) -> None:
+    stimuli: list[dict[str, Any]] = specs.doc("states.yaml")["stimuli"]
+    stimuli[:] = [rule for rule in stimuli if rule["stimulus"] != "status"]
+    specs.assert_rejected("states.yaml", "status", "states-stimuli-covered")
+
+
+@breaks("states-variables-documented")
+def test_lint_rejects_a_variable_documented_by_a_field_its_code_lacks(specs: SpecTree) -> None:
+    variables: list[dict[str, Any]] = specs.doc("states.yaml")["variables"]
+    estop = next(variable for variable in variables if variable["name"] == "estop")
+    estop["documented_by"] = {"code": 3070, "field": "level"}
+    problem = specs.assert_rejected("states.yaml", "estop", "states-variables-documented")
+    assert "level" in problem.message
+
+
+@breaks("states-references")
+def test_lint_rejects_an_effect_on_an_undeclared_variable(specs: SpecTree) -> None:
+    _group(specs, "ready-for-motion")["effect"].append({"set": {"moving": 1}})
+    problem = specs.assert_rejected("states.yaml", "group ready-for-motion", "states-references")
+    assert "moving" in problem.message
+
+
+@breaks("states-agree-with-commands")
+def test_lint_rejects_guards_that_do_not_state_the_commands_requires(specs: SpecTree) -> None:
+    _group(specs, "ready-for-motion")["guards"].remove("not-in-error")
+    problem = specs.assert_rejected("commands.yaml", "CMD-MoveJoints", "states-agree-with-commands")
+    assert "not-in-error" in problem.message
+
+
+@breaks("states-agree-with-commands")
+def test_lint_rejects_a_guard_code_the_command_does_not_list(specs: SpecTree) -> None:
+    entries: list[dict[str, Any]] = specs.doc("states.yaml")["commands"]["entries"]
+    resume = next(entry for entry in entries if entry["name"] == "ResumeMotion")
+    resume["guards"][0] = {"guard": "activated", "code": 1011}
+    problem = specs.assert_rejected("commands.yaml", "CMD-ResumeMotion", "states-agree-with-commands")
+    assert "[1011]" in problem.message
+
+
+@breaks("states-agree-with-safety")
+def test_lint_rejects_a_refusal_code_the_state_model_does_not_give(specs: SpecTree) -> None:
+    sequence = specs.first("safety.yaml", "sequences", lambda entry: entry["id"] == "SEQ-ESTOP")
+    sequence["steps"][0]["refused"][0]["code"] = 1011
+    problem = specs.assert_rejected("safety.yaml", "SEQ-ESTOP", "states-agree-with-safety")
+    assert "[1005]" in problem.message
+
+
+@breaks("states-agree-with-safety")
+def test_lint_rejects_a_status_field_the_state_model_contradicts(specs: SpecTree) -> None:
+    sequence = specs.first("safety.yaml", "sequences", lambda entry: entry["id"] == "SEQ-ESTOP")
+    sequence["steps"][0]["status"] = {"as": 1}
+    problem = specs.assert_rejected("safety.yaml", "SEQ-ESTOP", "states-agree-with-safety")
+    assert "status as" in problem.message
+
+
 # ------------------------------------------------------------------------------- census and CLI
 def test_every_lint_rule_has_a_broken_spec_that_proves_it_fires() -> None:
     assert sorted(RULES) == sorted(_BREAKS)

@@ -17,7 +17,7 @@ from spec.spec_tree import BASELINE, REPO_ROOT, SpecTree
 def test_lint_prints_ok_with_the_file_and_requirement_counts() -> None:
     out = io.StringIO()
     assert lint_main(BASELINE, out=out) == 0
-    assert out.getvalue() == "ok: 6 files, 41 requirements\n"
+    assert out.getvalue() == "ok: 7 files, 41 requirements\n"
 
 
 def test_lint_of_a_directory_that_does_not_exist_is_one_line_and_exit_1(tmp_path: Path) -> None:
@@ -61,7 +61,7 @@ def test_cli_spec_lint_exits_0_and_prints_ok_on_a_valid_spec_directory() -> None
         timeout=120,
         check=False,
     )
-    assert (result.returncode, result.stdout, result.stderr) == (0, "ok: 6 files, 41 requirements\n", "")
+    assert (result.returncode, result.stdout, result.stderr) == (0, "ok: 7 files, 41 requirements\n", "")
 
 
 def test_coverage_prints_counts_per_table_category_chapter_and_section() -> None:

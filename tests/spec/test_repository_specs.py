@@ -76,7 +76,7 @@ def test_repository_specs_lint_clean() -> None:
     out = io.StringIO()
     code = lint_main(REPO_SPECS, out=out)
     assert code == 0, out.getvalue()
-    assert out.getvalue().startswith("ok: 6 files, ")
+    assert out.getvalue().startswith("ok: 7 files, ")
 
 
 def test_table_3_lists_65_distinct_codes() -> None:

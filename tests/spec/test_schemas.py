@@ -26,7 +26,7 @@ from conformance.spec import (
 from spec.spec_tree import REPO_SPECS
 
 SCHEMA_DIR = REPO_SPECS / "schema"
-SCHEMAS = ("codes", "commands", "safety", "protocol", "errata", "robot")
+SCHEMAS = ("codes", "commands", "safety", "protocol", "errata", "states", "robot")
 
 
 def _schema(name: str) -> dict[str, Any]:
@@ -43,7 +43,7 @@ def _refs(node: object) -> list[str]:
     return []
 
 
-def test_the_schema_directory_holds_exactly_the_six_schemas() -> None:
+def test_the_schema_directory_holds_exactly_the_seven_schemas() -> None:
     assert sorted(path.name for path in SCHEMA_DIR.glob("*.json")) == sorted(
         f"{n}.schema.json" for n in SCHEMAS
     )
@@ -93,6 +93,11 @@ def test_commands_schema_enums_are_the_contract_lists() -> None:
     assert tuple(command["persistence"]["enum"]) == PERSISTENCES
     assert tuple(command["requires"]["items"]["enum"]) == REQUIRES
     assert tuple(command["robots"]["items"]["enum"]) == ROBOT_MODELS
+
+
+def test_states_schema_guard_requires_are_the_contract_words_a_guard_can_state() -> None:
+    guard = _schema("states")["$defs"]["guard"]["properties"]
+    assert tuple(guard["requires"]["enum"]) == tuple(word for word in REQUIRES if word != "any")
 
 
 def test_safety_schema_status_has_exactly_the_2007_fields() -> None:
