@@ -41,39 +41,6 @@ if TYPE_CHECKING:
 PROGRAM_COMMANDS = frozenset({"StartSaving", "StopSaving", "StartProgram"})
 #: The barrier the suite itself relies on; its own case is the barrier working at all.
 BARRIER_COMMAND = "SyncCmdQueue"
-#: State the robot must be in before an accepted command really does something.
-STATE_BEFORE = {
-    "ActivateRobot": False,
-    "DeactivateRobot": True,
-    "ActivateSim": False,
-    "DeactivateSim": False,
-}
-#: [2007] fields after a command succeeds (RT › GetStatusRobot; RC pages; facts §4).
-STATUS_AFTER: dict[str, dict[str, int | None]] = {
-    "ActivateRobot": {"as": 1, "es": 0},
-    "DeactivateRobot": {"as": 0},
-    "DeactivateSim": {"sm": 0},
-    "ResetError": {"es": 0},
-    "PauseMotion": {"pm": 1},
-    "ResumeMotion": {"pm": 0},
-    "ClearMotion": {"pm": 1},
-}
-#: Follow-up commands that undo what an accepted command did (beyond settings with a readback).
-UNDO: dict[str, tuple[str, ...]] = {
-    "ActivateSim": ("DeactivateSim()",),
-    "ConnectionWatchdog": ("ConnectionWatchdog(0)",),
-    "CreateVariable": ("DeleteVariable(conformance.v1)",),
-    "SetCtrlPortMonitoring": ("SetCtrlPortMonitoring(0)",),
-    "TcpDump": ("TcpDumpStop()",),
-    "PauseMotion": ("ResumeMotion()",),
-    "ClearMotion": ("ResumeMotion()",),
-    "StartSaving": ("StopSaving()",),
-    # RC › SetEob (p. 205) / SetEom (p. 206) have no readback: back to their boot values.
-    "SetEob": ("SetEob(1)",),
-    "SetEom": ("SetEom(0)",),
-    "VacuumGrip": ("VacuumRelease()",),
-    "VacuumGrip_Immediate": ("VacuumRelease_Immediate()",),
-}
 #: Arguments the suite uses instead of the example (the example would be unsafe or disruptive).
 SAFE_ARGS: dict[str, Callable[[], tuple[str, ...]]] = {
     # Armed for long enough that the case always cancels it first (RC › ConnectionWatchdog).
@@ -82,16 +49,6 @@ SAFE_ARGS: dict[str, Callable[[], tuple[str, ...]]] = {
     "LogTrace": lambda: ("meca-conformance",),
     # The robot's clock is set to now, never to the example's date (RC › SetRtc: Unix epoch seconds).
     "SetRtc": lambda: (str(int(time.time())),),
-}
-#: Setup commands run before the accepted form (so that the command has something to act on).
-SETUP: dict[str, tuple[str, ...]] = {
-    "DeleteVariable": ("CreateVariable(conformance.v1,1)",),
-    "GetVariable": ("CreateVariable(conformance.v1,1)",),
-    "SetVariable": ("CreateVariable(conformance.v1,1)",),
-}
-CLEANUP: dict[str, tuple[str, ...]] = {
-    "GetVariable": ("DeleteVariable(conformance.v1)",),
-    "SetVariable": ("DeleteVariable(conformance.v1)",),
 }
 
 
@@ -115,9 +72,16 @@ def _needs(command: CommandSpec, *extra: str) -> list[str]:
     return needs
 
 
-def _state_for(command: CommandSpec) -> bool | None:
-    if command.name in STATE_BEFORE:
-        return STATE_BEFORE[command.name]
+def _activation_before(specs: SpecSet, command: CommandSpec) -> bool | None:
+    """The activation state in which an accepted command really does something, for the commands that
+    change activation or simulation mode (specs/states.yaml: slow variables); None for the others."""
+    return specs.state_model.activation_before(command.name)
+
+
+def _state_for(specs: SpecSet, command: CommandSpec) -> bool | None:
+    before = _activation_before(specs, command)
+    if before is not None:
+        return before
     if "activated" in command.requires:
         return True
     if "deactivated" in command.requires:
@@ -142,14 +106,15 @@ def _arguments(specs: SpecSet, command: CommandSpec) -> list[str]:
 
 
 def _driver_for(ctx: CaseContext, command: CommandSpec, state: bool | None, setup: bool = True) -> Driver:
-    """The case's driver with the robot in ``state`` (and the command's SETUP done when ``setup``); a
+    """The case's driver with the robot in ``state`` (and the command's set-up done when ``setup``); a
     command the suite never sends skips the case."""
     reason = _skip_reason(ctx.specs, command, ctx)
     if reason is not None:
         ctx.skip(reason)
     driver = Driver(ctx)
     driver.known_state(activated=state)
-    for text in SETUP.get(command.name, ()) if setup else ():
+    # specs/states.yaml: what makes the command's guards hold (e.g. the variable GetVariable reads).
+    for text in _setup(ctx.specs, command) if setup else ():
         driver.exchange(text)
     return driver
 
@@ -167,29 +132,55 @@ def _is_refusal(specs: SpecSet, code: int) -> bool:
     return spec is None or "error" in spec.tables
 
 
+def _setup(specs: SpecSet, command: CommandSpec) -> tuple[str, ...]:
+    """Commands run before the command so that it has something to act on (its guards' set-up)."""
+    return specs.state_model.setup(command.name, _arguments(specs, command))
+
+
 def _cleanup(driver: Driver, command: CommandSpec) -> None:
-    """Remove what SETUP made for ``command`` (sent whether or not the command was accepted)."""
-    for text in CLEANUP.get(command.name, ()):
+    """Remove what the set-up made for ``command`` (sent whether or not the command was accepted)."""
+    specs = driver.specs
+    for text in specs.state_model.cleanup(command.name, _arguments(specs, command)):
         driver.exchange(text)
 
 
 def _undo(driver: Driver, command: CommandSpec) -> None:
-    """Undo what an accepted ``command`` did, then remove what SETUP made for it."""
-    for text in UNDO.get(command.name, ()):
+    """Undo what an accepted ``command`` did (states.yaml ``undo``), then remove what the set-up made."""
+    specs = driver.specs
+    for text in specs.state_model.undo(command.name, _arguments(specs, command)):
         driver.exchange(text)
     _cleanup(driver, command)
 
 
+def _status_after(specs: SpecSet, command: CommandSpec) -> dict[str, int | None]:
+    """[2007] fields an accepted command leaves at a stated constant (specs/states.yaml effects)."""
+    return dict(specs.state_model.status_after(command.name))
+
+
 def _expected_status(driver: Driver, command: CommandSpec, args: Sequence[str]) -> dict[str, int | None]:
-    expected = dict(STATUS_AFTER.get(command.name, {}))
-    if command.name == "ActivateSim":
-        mode = args[0] if args else None
-        if mode is None:
-            reply = driver.exchange("GetSimModeCfg()").message
-            mode = values_of(reply)[0] if reply is not None and reply.code == 2187 and reply.body else None
-        if mode is not None and mode.lstrip("-").isdigit():
-            expected["sm"] = int(mode)
+    specs = driver.specs
+    expected = _status_after(specs, command)
+    # Fields set from an argument (ActivateSim: sm from its mode, else the setting SetSimModeCfg).
+    for field_name, source in specs.state_model.status_from_args(command.name).items():
+        index = next((i for i, arg in enumerate(command.args) if arg.name == source.arg), None)
+        value = args[index] if index is not None and index < len(args) else None
+        if value is None and source.else_setting is not None:
+            value = _current_setting(driver, source.else_setting)
+        if value is not None and value.lstrip("-").isdigit():
+            expected[field_name] = int(value)
     return expected
+
+
+def _current_setting(driver: Driver, setter: str) -> str | None:
+    """The first value of a setting as its readback answers it, or None when it cannot be read."""
+    spec = driver.specs.commands.get(setter)
+    getter = driver.specs.commands.get(spec.readback) if spec is not None and spec.readback else None
+    if getter is None:
+        return None
+    reply = driver.exchange(f"{getter.name}()").message
+    if reply is None or reply.code not in getter.replies or not reply.body:
+        return None
+    return values_of(reply)[0]
 
 
 #: How far a value read back may be from the one set (SetRtc: the clock runs on in between, RT › GetRtc).
@@ -300,7 +291,7 @@ def _judge_reply(driver: Driver, command: CommandSpec, exchange: Exchange, args:
 
 
 def accepted_case(specs: SpecSet, command: CommandSpec) -> Case:
-    state = _state_for(command)
+    state = _state_for(specs, command)
 
     def run(ctx: CaseContext) -> None:
         driver = _driver_for(ctx, command, state)
@@ -312,13 +303,12 @@ def accepted_case(specs: SpecSet, command: CommandSpec) -> Case:
         before = None if command.name in NOT_RESTORED else driver.read_setting(command, args)
         text = invocation(command.name, args)
         try:
-            exchange = driver.exchange(
-                text, timeout=ACTIVATION_WAIT_S if command.name in STATE_BEFORE else REPLY_WAIT_S
-            )
+            slow = _activation_before(specs, command) is not None
+            exchange = driver.exchange(text, timeout=ACTIVATION_WAIT_S if slow else REPLY_WAIT_S)
             success = _judge_reply(driver, command, exchange, args)
             if planner is not None and success:
                 planner.await_completion(exchange)
-            if command.readback == "GetStatusRobot" or command.name in STATUS_AFTER:
+            if command.readback == "GetStatusRobot" or _status_after(specs, command):
                 expected = _expected_status(driver, command, args)
                 if success and expected:
                     driver.judge(
@@ -461,7 +451,7 @@ def arity_case(specs: SpecSet, command: CommandSpec) -> Case | None:
     wrong = wrong_arity(specs, command, base)
     if wrong is None:
         return None
-    state = _state_for(command)
+    state = _state_for(specs, command)
 
     def run(ctx: CaseContext) -> None:
         driver = _driver_for(ctx, command, state)
@@ -478,7 +468,7 @@ def arity_case(specs: SpecSet, command: CommandSpec) -> Case | None:
             )
         finally:
             if exchange.message is None or exchange.message.code != 1003:
-                _undo(driver, command)  # its CLEANUP included
+                _undo(driver, command)  # its clean-up included
                 driver.restore_setting(command, before)
                 if _queued(command):
                     driver.known_state(activated=True)
@@ -498,7 +488,7 @@ def arity_case(specs: SpecSet, command: CommandSpec) -> Case | None:
 
 
 def range_case(specs: SpecSet, command: CommandSpec, invalid: InvalidValue, suffix: str) -> Case:
-    state = _state_for(command)
+    state = _state_for(specs, command)
 
     def run(ctx: CaseContext) -> None:
         base = _arguments(specs, command)
@@ -523,7 +513,7 @@ def range_case(specs: SpecSet, command: CommandSpec, invalid: InvalidValue, suff
         finally:
             message = exchange.message
             if message is None or not _is_refusal(specs, message.code):
-                _undo(driver, command)  # its CLEANUP included
+                _undo(driver, command)  # its clean-up included
                 driver.restore_setting(command, before)
             else:
                 _cleanup(driver, command)

@@ -27,6 +27,7 @@ from conformance.checks import (
 from conformance.engine import WAIT_SECONDS, BarrierMode, SuiteError, Wait
 from conformance.engine._wording import shown_message
 from conformance.protocol import RobotMessage
+from conformance.spec import load_specs
 from conformance.suite._cases import section_of
 from conformance.transcript import TranscriptEntry
 from conformance.transport import DeadlineExceeded, ReceivedMessage
@@ -36,10 +37,9 @@ if TYPE_CHECKING:
     from conformance.spec import CommandSpec, SpecSet
     from conformance.transport import ControlChannel
 
-#: Messages that arrive on the control port on their own, never as the reply to a command.
-ASYNCHRONOUS_CODES = frozenset(
-    {3004, 3012, 3030, 3040, 2226, 2227, 2230, 3028, 3048, 2182, 2183, 3032, *range(3069, 3088)}
-)
+#: Messages that arrive on the control port on their own, never as the reply to a command: the events
+#: of specs/states.yaml (the suite's own specs: the consumers of this name hold no SpecSet).
+ASYNCHRONOUS_CODES = load_specs().state_model.event_codes
 #: Default wait for a reply or a barrier (standard profile, seconds; engine/_waits.py is the table).
 REPLY_WAIT_S = WAIT_SECONDS[Wait.REPLY]
 #: Activation and deactivation move brakes and power stages: a real robot takes a few seconds.
