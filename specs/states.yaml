@@ -107,8 +107,9 @@ guards:
   - {id: deactivated-for-simulation, requires: deactivated, when: {as: 0}, code: 1027,
      section: "Table 1 [1027]; RC › ActivateSim (p. 192), DeactivateSim (p. 196)"}
   - {id: module-present, requires: module-present, when: {io_module: 1}, code: 1044, section: "Table 1 [1044]"}
-  - {id: io-bank-exists, args: {bid: [1]}, code: 1043, section: "Table 1 [1043]; OA › SetIoSim (p. 328)",
-     notes: "The MCS500 has one I/O bank, bid 1."}
+  - {id: io-bank-exists, requires: module-present, args: {bid: [1]}, code: 1043,
+     section: "Table 1 [1043]; OA › SetOutputState (p. 331)",
+     notes: "Part of the module restriction: the MVK01 has one I/O bank, bid 1 (checked before its presence)."}
   - {id: no-power-removing-stop, only_when: {as: 0}, code: 1013, section: "Table 1 [1013]; §3.3.3, §3.3.5, §3.3.7-§3.3.11",
      when: {pstop1: 0, estop: 0, operation_mode_stop: 0, voltage_stop: 0, reboot_stop: 0, redundancy_fault: 0,
             standstill_fault: 0, minor_error: 0},
@@ -148,7 +149,7 @@ commands:
                  SetVelTimeout, SetWrf]
     - id: module-motion
       section: "3.1.4; OA chapter (MVK01 vacuum and I/O module)"
-      guards: [activated, not-in-error, module-present, io-bank-exists]
+      guards: [activated, not-in-error, io-bank-exists, module-present]
       effect:
         - {when: {pm: 1}, set: {queue: 1}}
       commands: [SetOutputState, SetVacuumPurgeDuration, SetVacuumThreshold]
@@ -169,7 +170,7 @@ commands:
                  SetSimModeCfg, SetCollisionCfg, SetToolSphere, SetWorkZoneCfg, SetWorkZoneLimits]
     - id: module-instantaneous
       section: "Table 1 [1044]; OA chapter"
-      guards: [module-present, io-bank-exists]
+      guards: [io-bank-exists, module-present]
       effect: []
       commands: [GetRtVacuumPressure, GetRtVacuumState, GetVacuumPurgeDuration, GetVacuumThreshold,
                  SetOutputState_Immediate, SetVacuumPurgeDuration_Immediate, SetVacuumThreshold_Immediate]
@@ -343,12 +344,13 @@ commands:
     # ------------------------------------------------------------------------------ vacuum and I/O module (OA)
     - name: SetIoSim
       section: "OA › SetIoSim (p. 328)"
-      guards: [io-bank-exists]
+      notes: "Any bank other than 1 is an argument error (commands.yaml bid values [1]: [1003] or [1043])."
+      guards: []
       effect:
         - {set: {io_module: {arg: e}}, open: true}
     - name: GetIoSim
       section: "OA › GetIoSim (p. 308)"
-      guards: [io-bank-exists]
+      guards: []
       effect: []
     - name: VacuumGrip
       section: "OA › VacuumGrip (p. 336); §3.1.4"

@@ -420,20 +420,36 @@ class StateModel:
             return None
         named = self._named_args(command, args)
         for guard, code in rule.guards:
-            if not self._holds(guard.only_when, state, named):
-                continue
-            if not self._holds(guard.when, state, named):
+            if self._guard_fails(guard, state, named):
                 return guard, code
-            for arg, allowed in guard.args.items():
-                text = named.get(arg)
-                if text is not None and _number(text) not in allowed:
-                    return guard, code
         return None
+
+    def _guard_fails(self, guard: Guard, state: State, named: Mapping[str, str]) -> bool:
+        if not self._holds(guard.only_when, state, named):
+            return False
+        if not self._holds(guard.when, state, named):
+            return True
+        for arg, allowed in guard.args.items():
+            text = named.get(arg)
+            if text is not None and _number(text) not in allowed:
+                return True
+        return False
 
     def precondition_failure(self, command: str, state: State, args: Sequence[str] = ()) -> int | None:
         """The code that refuses ``command`` in ``state``, or None when the command is accepted."""
         failed = self.failed_guard(command, state, args)
         return failed[1] if failed is not None else None
+
+    def usage_restriction_failure(self, command: str, state: State, args: Sequence[str] = ()) -> int | None:
+        """The code of the first unmet guard that states a commands.yaml ``requires`` word (the usage
+        restrictions a robot checks on receipt: [1005], [1026]/[1027], [1011], [1043]/[1044]), or None.
+        The other guards (activation blocked, a stop still present) are the command's own behaviour."""
+        rule = self._rules.get(command)
+        named = self._named_args(command, args)
+        for guard, code in rule.guards if rule is not None else ():
+            if guard.requires is not None and self._guard_fails(guard, state, named):
+                return code
+        return None
 
     # ----------------------------------------------------------------------------- effects
     def apply(

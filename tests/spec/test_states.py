@@ -72,7 +72,7 @@ def test_module_commands_need_the_module_and_the_io_bank_1(model: StateModel) ->
     assert model.precondition_failure("VacuumGrip_Immediate", boot) == 1044
     with_module = model.with_values(boot, io_module=1)
     assert model.precondition_failure("VacuumGrip_Immediate", with_module) is None
-    assert model.precondition_failure("SetIoSim", boot, ["2", "1"]) == 1043
+    assert model.precondition_failure("SetOutputState_Immediate", with_module, ["2", "1", "1"]) == 1043
     assert model.apply("SetIoSim", boot, ["1", "1"])["io_module"] == 1
 
 
@@ -200,3 +200,17 @@ def test_the_asynchronous_codes_are_the_events_of_states_yaml(model: StateModel)
     assert ASYNCHRONOUS_CODES == model.event_codes
     assert {3004, 3012, 3030, 3040, 2230, 3032, 3070, 3086} <= ASYNCHRONOUS_CODES
     assert 2000 not in ASYNCHRONOUS_CODES  # a reply, never sent on its own
+
+
+def test_usage_restrictions_are_the_guards_that_state_requires_and_the_bank_comes_before_the_module(
+    model: StateModel,
+) -> None:
+    stopped = model.stimulate("estop", _activated(model), "1")
+    assert model.precondition_failure("ActivateRobot", stopped) == 1013
+    assert model.usage_restriction_failure("ActivateRobot", stopped) is None  # the command's own check
+    paused = model.stimulate("pstop2", _activated(model), "1")
+    assert model.usage_restriction_failure("ResumeMotion", paused) is None
+    assert model.usage_restriction_failure("ResumeMotion", model.boot_state()) == 1005
+    no_module = _activated(model)
+    assert model.usage_restriction_failure("SetOutputState", no_module, ["2", "1", "1"]) == 1043
+    assert model.usage_restriction_failure("SetOutputState", no_module, ["1", "1", "1"]) == 1044
