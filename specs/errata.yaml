@@ -689,6 +689,15 @@ errata:
       [2117] and [2550] may be empty ([2117][] when nothing is enabled); [3048] has at least one value (the emulator sends four, one per MCS500 drive).
     reason: An empty enabled set is the power-up state; the number of drives is not stated.
     affects: [CODE-2117, CODE-2550, CODE-3048]
+  - id: ERRATA-X-15
+    topic: The code of a usage restriction whose page prints none (states.yaml guards)
+    sources:
+      - {where: "RC › DeactivateRobot (p. 195)", says: "needs an activated robot; no error code printed for a deactivated one (commands.yaml open_keys [requires, errors])"}
+      - {where: "RC › ResetError (p. 202)", says: "needs an activated robot; only [1025] is printed (commands.yaml open_keys [requires])"}
+      - {where: "Table 1", says: "[1005] The robot is not activated."}
+    reading: specs/states.yaml gives these commands the `activated` guard with Table 1's [1005]; the emulator answers it. The suite judges no code for them (the key stays open), so another refusal is informational.
+    reason: One state model needs one answer in every state; [1005] is the chapter's code for exactly this condition and what every other activated-only command answers.
+    affects: [CMD-DeactivateRobot, CMD-ResetError, CODE-1005]
 
   # ====================================================================== R: found in the spec-fidelity review
   - id: ERRATA-R-1

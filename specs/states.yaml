@@ -213,6 +213,7 @@ commands:
     - name: DeactivateRobot
       section: "RC › DeactivateRobot (p. 195); §3.1.5"
       notes: "Pending commands are discarded ([3040] for each checkpoint) and the deactivation settings reset."
+      errata: [ERRATA-X-15]
       guards: [activated]
       effect:
         - {set: {as: 0, queue: 0}}
@@ -238,7 +239,7 @@ commands:
     - name: ResetError
       section: "RC › ResetError (p. 202); §3.3.1"
       notes: "[2005] in error mode, [2006] otherwise; motion stays paused until ResumeMotion (pm stays 1)."
-      errata: [ERRATA-R-5]
+      errata: [ERRATA-R-5, ERRATA-X-15]
       guards: [activated, error-resettable]
       effect:
         - {set: {es: 0}}
