@@ -33,6 +33,7 @@ from conformance.emulator._motion import ZERO_JOINTS, Segment
 from conformance.emulator._state_store import JsonValue, StateStore
 from conformance.emulator._texts import BUILTIN_TEXTS, is_plain_text
 from conformance.protocol import Command, encode_message, format_number, parse_float, parse_int
+from conformance.spec import load_specs
 
 Value = float | int | str
 
@@ -888,28 +889,25 @@ class RobotCore:
         return tuple(_check_argument(spec, arg) for spec, arg in zip(specs, args, strict=False))
 
     def check_preconditions(self, name: str, rule: CommandRule | None, values: tuple[Value, ...]) -> None:
-        """Usage restrictions (facts §0): 1043/1044 module, 1005 not activated, 1026 needs deactivation,
-        1011 in error (queued commands and those the spec marks not-in-error, §3.3.1 / errata I-16)."""
+        """Usage restrictions (facts §0) as specs/states.yaml states them: 1043/1044 module, 1005 not
+        activated, 1026/1027 needs deactivation, 1011 in error (§3.3.1 / errata I-16); the guards that
+        state commands.yaml ``requires`` (StateModel.usage_restriction_failure)."""
         if rule is None:
             return  # a handler without a commands.yaml entry: the spec states no precondition
-        requires = rule.requires
-        if not requires and rule.queued:
-            requires = frozenset({"activated", "not-in-error"})  # §3.1.4: the queue runs only activated
-        if "activated" in requires and not self.activated:
-            raise CommandRefused(1005)
-        if "deactivated" in requires and self.activated:
-            # Table 1: 1027 is the code of a simulation-mode change while activated; the entries that
-            # may answer it list it in ``errors`` (ActivateSim, DeactivateSim), the others answer 1026.
-            raise CommandRefused(1027 if 1027 in rule.errors else 1026)
-        if "not-in-error" in requires and self.error:
-            raise CommandRefused(1011)
-        if "module-present" in requires:
-            if rule.args:
-                for spec, value in zip(rule.args, values, strict=False):
-                    if spec.name == "bid" and value != 1:
-                        raise CommandRefused(1043)
-            if not self.module_available():
-                raise CommandRefused(1044)
+        # The catalog is a reduction of the SpecSet without the state model: the model of the same spec
+        # directory, looked up once per robot (each load_specs call re-stamps every spec file).
+        model = self.__dict__.get("_state_model")
+        if model is None:
+            model = self.__dict__["_state_model"] = load_specs(self.config.specs_dir).state_model
+        observed = {
+            "as": int(self.activated),
+            "es": int(self.error),
+            "io_module": int(self.module_available()),
+        }
+        state = model.with_values(model.boot_state(), **observed)
+        code = model.usage_restriction_failure(name, state, tuple(str(value) for value in values))
+        if code is not None:
+            raise CommandRefused(code)
 
     def module_available(self) -> bool:
         """An MVK01 is present, or simulated with SetIoSim(1,1) (OA › SetIoSim p. 328)."""
