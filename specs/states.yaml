@@ -81,6 +81,7 @@ variables:
   - {name: drive_overload, documented_by: {code: 3048, field: overload}, values: [0, 1], boot: 0, section: "Table 3 [3048]"}
   - {name: mastering_lost, documented_by: {code: 1024}, values: [0, 1], boot: 0, section: "Table 1 [1024]"}
   - {name: tool_firmware_outdated, documented_by: {code: 3039}, values: [0, 1], boot: 0, section: "Table 1 [3039]"}
+  - {name: variable_store_failed, documented_by: {code: 1550}, values: [0, 1], boot: 0, section: "Table 1 [1550]; VAR › ListVariables (p. 350)"}
   - {name: firmware_upgrade, documented_by: {code: 3002}, values: [0, 1], boot: 0, section: "Table 1 [3002]"}
   # ---------------------------------------------------------------------------- modes set by commands
   - {name: recovery, documented_by: {code: 2122, field: e}, values: [0, 1], boot: 0,
@@ -129,6 +130,9 @@ guards:
   - {id: enabling-device-not-released, when: {enabling_device_stop: [0, 2]}, code: 3081, section: "3.3.4"}
   - {id: connection-not-dropped, when: {connection_drop_stop: [0, 2]}, code: 3086, section: "3.3.6"}
   - {id: minor-error-resolved, when: {minor_error: [0, 2]}, code: 3087, section: "3.3.11", errata: [ERRATA-I-42]}
+  - {id: variable-store-readable, when: {variable_store_failed: 0}, code: 1550,
+     section: "VAR › ListVariables (p. 350); Table 1 [1550]",
+     notes: "The page names no cause of the failure; the variable-store-fault stimulus stands in for one."}
   - {id: variable-exists, when: {user_variables: {contains: {arg: name}}}, code: 1551,
      setup: ["CreateVariable({name},1)"], release: ["DeleteVariable({name})"],
      section: "VAR › GetVariable (p. 349), SetVariable (p. 350), DeleteVariable (p. 348)"}
@@ -189,7 +193,7 @@ commands:
                  GetRtTargetConfTurn, GetRtTargetJointPos, GetRtTargetJointTorq, GetRtTargetJointVel, GetRtTrf,
                  GetRtWrf, GetRtc, GetSafetyStopStatus, GetStatusRobot, GetTorqueLimitsStatus, GetCollisionCfg,
                  GetCollisionStatus, GetToolSphere, GetWorkZoneCfg, GetWorkZoneLimits, GetWorkZoneStatus,
-                 GetRtInputState, GetRtIoStatus, GetRtOutputState, ListVariables, GetJoints, GetPose,
+                 GetRtInputState, GetRtIoStatus, GetRtOutputState, GetJoints, GetPose,
                  GetFwVersionFull, GetRtTemperature, GetRtI2t]
     - id: other-robot
       section: "Table 1 (Meca500 only, commands.yaml robots [meca500]: an MCS500 answers other_robot_replies)"
@@ -389,6 +393,10 @@ commands:
       guards: [{guard: variable-exists, code: 1553}]
       effect:
         - {remove: {user_variables: {arg: name}}}
+    - name: ListVariables
+      section: "VAR › ListVariables (p. 350)"
+      guards: [{guard: variable-store-readable}]
+      effect: []
     - name: GetVariable
       section: "VAR › GetVariable (p. 349)"
       guards: [{guard: variable-exists, code: 1551}]
@@ -533,6 +541,8 @@ stimuli:
   - {stimulus: mastering-lost, args: ["0"], section: "Table 1 [1024]", effect: [{set: {mastering_lost: 0}}]}
   - {stimulus: tool-firmware-outdated, args: ["1"], section: "Table 1 [3039]", effect: [{set: {tool_firmware_outdated: 1}}]}
   - {stimulus: tool-firmware-outdated, args: ["0"], section: "Table 1 [3039]", effect: [{set: {tool_firmware_outdated: 0}}]}
+  - {stimulus: variable-store-fault, args: ["1"], section: "Table 1 [1550]", effect: [{set: {variable_store_failed: 1}}]}
+  - {stimulus: variable-store-fault, args: ["0"], section: "Table 1 [1550]", effect: [{set: {variable_store_failed: 0}}]}
   - stimulus: drop-connection
     section: "3.3.6"
     errata: [ERRATA-I-1]

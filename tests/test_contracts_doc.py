@@ -173,8 +173,9 @@ def _check_statement(statement: str, modules: list[types.ModuleType]) -> object 
         owner_name, _, method = head.partition(".")
         owner = _lookup(owner_name, modules)
         assert _has_member(owner, method), f"{owner_name} has no {method!r}"
-        target = getattr(owner, method)
+        target = getattr(owner, method, None)  # None: a dataclass field without a class-level default
         if params is not None:
+            assert target is not None, f"{owner_name}.{method} is a field, not a method"
             _check_params(statement, target, params)
         rest = statement[statement.index(")") + 1 :] if params is not None else ""
         _check_members(owner_name, owner, rest)
