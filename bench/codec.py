@@ -50,13 +50,14 @@ CHUNK = 1460
 
 def monitoring_codes() -> tuple[int, ...]:
     """The periodic codes of the emulator's cycle with every real-time message enabled, [2230] last."""
-    from conformance.emulator import EmulatorConfig, Robot, load_catalog
+    from conformance.emulator import EmulatedSpec, EmulatorConfig, Robot, load_spec_set
     from conformance.emulator._state_store import StateStore
 
     async def codes() -> tuple[int, ...]:
-        robot = Robot(EmulatorConfig(), load_catalog(None), StateStore(None), loop=asyncio.get_running_loop())
-        robot.realtime_codes = robot.resolve_realtime_items(["All"])
-        return tuple(code for code, _ in robot.periodic_messages(robot.now()))
+        spec = EmulatedSpec(load_spec_set(None))
+        robot = Robot(EmulatorConfig(), spec, StateStore(None), loop=asyncio.get_running_loop())
+        robot.monitoring.realtime_codes = robot.monitoring.resolve_realtime_items(["All"])
+        return tuple(code for code, _ in robot.monitoring.periodic_messages(robot.now()))
 
     return asyncio.run(codes())
 

@@ -1,17 +1,19 @@
-"""Command handlers of the emulated MCS500: one ``cmd_<Name>`` method per command, one ``run_<Name>``
-per queued command (executed when the motion queue reaches it).
+"""Command handlers of the emulated MCS500: a ``cmd_<Name>`` method for each command that does more than
+its commands.yaml entry says, a ``run_<Name>`` for each queued command that does something when the
+motion queue reaches it.
 
-Each handler cites the page of the programming manual it follows (facts reference §2). A mutant breaks
-one behaviour by overriding one of these methods in a subclass of :class:`Robot`.
+A plain getter or setter has no handler: :meth:`Robot.plain_command` answers it from its entry (the
+setter's arguments are checked against the entry's ranges and values, stored, and read back by the
+getter the entry names as ``readback``). Each handler cites the page of the programming manual it
+follows (facts reference §2). A mutant breaks one behaviour by overriding one of these methods in a
+subclass of :class:`Robot`, or by replacing one of its parts (``RobotCore.safety_class`` …).
 """
 
 from __future__ import annotations
 
 import json
 import time
-from collections.abc import Callable
 
-from conformance.emulator._catalog import CommandRule
 from conformance.emulator._kinematics import JointVector, Pose, compose, turn_configuration
 from conformance.emulator._motion import (
     DEFAULT_MAX_CART_ANGULAR_ACCEL,
@@ -28,18 +30,17 @@ from conformance.emulator._motion import (
     shortest_rotation,
 )
 from conformance.emulator._robot import (
-    RESET_BUTTON_STOPS,
-    RESUME_MOTION_STOPS,
-    SAFETY_CODES,
+    GENERIC_SUCCESS,
     ActiveSegment,
     CommandRefused,
     Invocation,
     MotionFault,
     QueuedCommand,
     RobotCore,
-    Value,
 )
+from conformance.emulator._safety import PSTOP2, PSTOP2_CLEARS_MOTION, SAFETY_CODES
 from conformance.protocol import parse_float
+from conformance.spec import CommandSpec
 
 TIME_SCALED_MIN = 1e-3
 #: Recovery mode caps joint velocity and acceleration at this fraction (RC › SetRecoveryMode p. 211:
@@ -50,37 +51,94 @@ RECOVERY_LIMITED = {"SetJointVel": "Joint velocity", "SetJointAcc": "Joint accel
 #: Commands a robot that is saving a program executes without aborting the saving (RC › StartSaving
 #: p. 215: state-changing commands abort it with [1031]; Get* are executed, not recorded).
 ALLOWED_WHILE_SAVING = frozenset({"StartSaving", "StopSaving", "SyncCmdQueue"})
-#: Faults that ResetError cannot clear ([1025]; a reboot is needed): see ``Robot.stimulus_fault``.
-NON_RESETTABLE_FAULTS = frozenset({3006, 3009, 3046, 3047, 3050})
-#: Faults that are only reported (no error mode): see ``Robot.stimulus_fault``.
-REPORT_ONLY_FAULTS = frozenset({3014, 3042})
-#: Time the robot takes to come to a complete stop after a standstill fault (§3.3.10; not stated).
-STANDSTILL_STOP_TIME = 0.1
+#: Name prefixes of the commands whose values are settings (stored, read back; §3.1.5).
+SETTER_PREFIXES = ("Set", "Enable")
+GETTER_PREFIX = "Get"
+#: The payload field that stands for the timestamp of real-time data (Table 3).
+TIMESTAMP_FIELD = "t"
 
 
 class Robot(RobotCore):
     """The reference MCS500: subclass it and override one ``cmd_*``/``run_*`` method to make a mutant."""
 
     # ----------------------------------------------------------------------------------------------
-    # Dispatch support
+    # Commands answered from their entry alone
     # ----------------------------------------------------------------------------------------------
-    def check_preconditions(self, name: str, rule: CommandRule | None, values: tuple[Value, ...]) -> None:
-        super().check_preconditions(name, rule, values)
-        if self.mastering_lost and rule is not None and rule.queued and rule.category == "motion":
-            # Table 1 [1024][Mastering needed. - Command: '…']: which commands it refuses is not
-            # stated; the emulator's reading is every motion command (the robot cannot position itself).
-            raise CommandRefused(1024)
-        if self.saving_program is not None and self.aborts_saving(name, rule):
-            self.saved_programs.pop(str(self.saving_program), None)
-            self.saving_program = None
-            raise CommandRefused(1031)
+    def plain_command(self, invocation: Invocation) -> None:
+        """A command of commands.yaml without a handler, answered from its entry alone.
 
-    def aborts_saving(self, name: str, rule: CommandRule | None) -> bool:
+        - queued (``execution: queued``, §3.1.4): into the FIFO; a setter's values apply when reached;
+        - a Get* that a setter names as its ``readback``: ``[replies][the setter's values]`` (DR chapter:
+          the most recently received value; errata I-2, I-3, I-4: the entry's code wins);
+        - a Get* of real-time data (its reply code is one the monitoring port streams, RT chapter): the
+          data now;
+        - another Get*: ``[replies]`` with its payload fields (``t`` the timestamp, the others 0), or
+          the code's text;
+        - a Set*/Enable*: its values, already checked against the entry's ``args`` ranges and values, are
+          stored (``persistence`` decides for how long); the reply is ``[replies]`` with the values when
+          the code has fields, else its text; a code in ``emits`` that the readback getter answers with
+          (a Table 3 chg row of the setting) follows on the monitoring port.
+        """
+        name, spec = invocation.name, invocation.spec
+        if spec is not None and spec.queued:
+            self.queue_command(invocation)
+            return
+        if name.startswith(GETTER_PREFIX):
+            self.plain_getter(invocation)
+            return
+        if name.startswith(SETTER_PREFIXES) and invocation.values:
+            self.settings.store_values(name, invocation.values)
+        code = self.reply_code(invocation, GENERIC_SUCCESS)
+        if self.spec.code_fields(code):
+            self.reply(code, self.format_values(invocation.values))
+        else:
+            self.reply(code, command_text=invocation.text)
+        if name.startswith(SETTER_PREFIXES):
+            self.announce_setting(invocation)
+
+    def plain_getter(self, invocation: Invocation) -> None:
+        """A Get* without a handler: the stored setting it reads back, else its code's payload."""
+        code = self.reply_code(invocation, GENERIC_SUCCESS)
+        setter = self.spec.setter_read_by(invocation.name)
+        if setter is not None:
+            self.reply(code, self.format_values(self.settings.value(setter.name)))
+            return
+        realtime = self.monitoring.realtime_body(code, self.now())
+        if realtime is not None:
+            self.reply(code, realtime)  # real-time data (RT chapter), as the monitoring port streams it
+            return
+        fields = self.spec.code_fields(code)
+        if fields:
+            stamp = str(self.timestamp_us())
+            self.reply(code, ",".join(stamp if field == TIMESTAMP_FIELD else "0" for field in fields))
+            return
+        self.reply(code, command_text=invocation.text)
+
+    def announce_setting(self, invocation: Invocation) -> None:
+        """commands.yaml ``emits``: a changed setting's code on the monitoring port (Table 3 chg), for the
+        codes its readback getter answers with and whose fields are the setting's values."""
+        spec = invocation.spec
+        getter = self.spec.command(spec.readback) if spec is not None and spec.readback else None
+        if spec is None or getter is None:
+            return
+        values = self.settings.value(invocation.name)
+        for code in spec.emits:
+            if code in getter.replies and len(self.spec.code_fields(code)) == len(values):
+                self.emit(code, self.format_values(values), control=False, monitoring=True)
+
+    # ----------------------------------------------------------------------------------------------
+    # The motion queue and the offline program being recorded
+    # ----------------------------------------------------------------------------------------------
+    def check_saving(self, name: str, spec: CommandSpec | None) -> None:
         """RC › StartSaving (p. 215): an instantaneous state-changing command aborts the saving ([1031])."""
-        return not (self.is_queued(name, rule) or name.startswith("Get") or name in ALLOWED_WHILE_SAVING)
-
-    def is_queued(self, name: str, rule: CommandRule | None) -> bool:
-        return rule is not None and rule.queued  # commands.yaml ``execution`` (§3.1.4)
+        if self.saving_program is None:
+            return
+        queued = spec is not None and spec.queued  # commands.yaml ``execution`` (§3.1.4)
+        if queued or name.startswith(GETTER_PREFIX) or name in ALLOWED_WHILE_SAVING:
+            return
+        self.saved_programs.pop(str(self.saving_program), None)
+        self.saving_program = None
+        raise CommandRefused(1031)
 
     def queue_command(self, invocation: Invocation) -> None:
         """Put a queued command in the FIFO (§3.1.4); its reply, if any, comes when it executes.
@@ -88,30 +146,33 @@ class Robot(RobotCore):
         §3.3.2: while a P-Stop 2 configured as "Clear motion" is present, motion commands are ignored and
         [3032][1] is sent again.
         """
-        if self.safety[3032] == 1 and int(self.setting_number("SetPStop2Cfg")) == 3:
-            self.set_safety_state(3032, 1, repeat=True)
+        if (
+            self.safety.states[PSTOP2] == 1
+            and int(self.settings.number("SetPStop2Cfg")) == PSTOP2_CLEARS_MOTION
+        ):
+            self.safety.set_safety_state(PSTOP2, 1, repeat=True)
             return
-        if len(self.motion.queue) >= self.catalog.queue_capacity:
+        if len(self.motion.queue) >= self.spec.queue_capacity():
             raise CommandRefused(1000)  # Table 1: "Maximum number of queued commands reached."
         self.recovery_limitation(invocation)
         if self.saving_program is not None:
             program = self.saved_programs.setdefault(str(self.saving_program), [])
-            if len(program) >= self.catalog.program_capacity:
+            if len(program) >= self.spec.program_capacity():
                 # Table 1 [1029]: "Offline program full. Maximum program size is 13,000 commands. Saving
                 # stopped." The commands saved so far are kept.
                 self.saving_program = None
                 raise CommandRefused(1029)
             program.append(QueuedCommand(invocation.name, invocation.values, invocation.text))
         if invocation.name.startswith("Set") and invocation.name != "SetCheckpoint":
-            self.store_setting(invocation.name, invocation.values, active=False)
+            self.settings.store_values(invocation.name, invocation.values, in_force=False)
         if invocation.name in ("SetConf", "SetConfTurn"):  # MC pp. 153-154: also disables automatic selection
-            self.store_setting(invocation.name.replace("Set", "SetAuto", 1), (0,), active=False)
-        self.enqueue(QueuedCommand(invocation.name, invocation.values, invocation.text))
+            self.settings.store_values(invocation.name.replace("Set", "SetAuto", 1), (0,), in_force=False)
+        self.motion.enqueue(QueuedCommand(invocation.name, invocation.values, invocation.text))
 
     def recovery_limitation(self, invocation: Invocation) -> None:
         """Table 2 [2051]: in recovery mode a velocity or acceleration above its cap is limited."""
         quantity = RECOVERY_LIMITED.get(invocation.name)
-        if quantity is None or not self.setting_number("SetRecoveryMode") or not invocation.values:
+        if quantity is None or not self.settings.number("SetRecoveryMode") or not invocation.values:
             return
         requested = parse_float(str(invocation.values[0]))
         limit = RECOVERY_FRACTION * 100.0
@@ -122,38 +183,6 @@ class Robot(RobotCore):
             )
             self.emit(2051, text, control=True, monitoring=True)
 
-    def generic_command(self, invocation: Invocation) -> None:
-        """A command of commands.yaml without a dedicated handler, answered from its entry."""
-        name, rule = invocation.name, invocation.rule
-        if self.is_queued(name, rule):
-            self.queue_command(invocation)
-            return
-        code = rule.replies[0] if rule is not None and rule.replies else None
-        if name.startswith("Get"):
-            setter = self.catalog.readback_of(name)
-            if setter is not None:
-                self.reply(code or 2085, self.format_values(self.setting(setter.name)))
-                return
-            if code is not None:
-                fields = self.catalog.code_fields.get(code)
-                if fields:
-                    values = [str(self.timestamp_us()) if f == "t" else "0" for f in fields]
-                    self.reply(code, ",".join(values))
-                    return
-                self.reply(code, command_text=invocation.text)
-                return
-        if name.startswith(("Set", "Enable")) and invocation.values:
-            self.store_setting(name, invocation.values)
-        if code is not None and code in self.catalog.code_fields:
-            self.reply(code, self.format_values(invocation.values))
-            return
-        self.reply(code or 2085, command_text=invocation.text)
-
-    def reply_code(self, invocation: Invocation, fallback: int) -> int:
-        """The success code of commands.yaml, else the handler's (Table 2)."""
-        rule = invocation.rule
-        return rule.replies[0] if rule is not None and rule.replies else fallback
-
     # ----------------------------------------------------------------------------------------------
     # Robot control commands (RC chapter)
     # ----------------------------------------------------------------------------------------------
@@ -163,17 +192,16 @@ class Robot(RobotCore):
         if self.activated:
             self.reply(2000)
             return
-        if self.activation_blocked():
+        if self.safety.activation_blocked():
             raise CommandRefused(1013)
-        if self.tool_firmware_outdated:
+        if self.safety.tool_firmware_outdated:
             raise CommandRefused(3039)  # Table 1: "External tool firmware must be updated." (activation)
         self.activated = True
         self.homed = True  # the MCS500 needs no homing (BT › Homing); hs = 1 once activated
-        self.error = False
-        self.paused = False
-        self.motion.joints = self.motion.joints
+        self.safety.error = False
+        self.motion.paused = False
         self.reply(2000)
-        self.pump()
+        self.motion.pump()
 
     def cmd_DeactivateRobot(self, inv: Invocation) -> None:
         """RC › DeactivateRobot (p. 195): [2004]; settings reset, checkpoints discarded."""
@@ -182,63 +210,39 @@ class Robot(RobotCore):
             return
         self.deactivate()
 
-    def cmd_Home(self, inv: Invocation) -> None:
-        """RC › Home (p. 197): effective only on the Meca500; an MCS500 answers [2002] (Table 2)."""
-        self.reply(2002)
-
     def cmd_ResetError(self, inv: Invocation) -> None:
         """RC › ResetError (p. 202): [2005] if in error, [2006] otherwise; pm stays 1 (§3.3.1)."""
-        if not self.error:
+        if not self.safety.error:
             self.reply(2006)
             return
-        if not self.error_resettable:
+        if not self.safety.error_resettable:
             raise CommandRefused(1025)
-        self.error = False
-        self.error_code = None
+        self.safety.clear_error()
         self.reply(2005)
 
     def cmd_PauseMotion(self, inv: Invocation) -> None:
         """RC › PauseMotion (p. 200): [2042] always, [3004] if the robot was moving; queue kept."""
         was_moving = self.motion.moving
-        self.pause_queue()
+        self.motion.pause()
         self.reply(2042)
         if was_moving:
             self.reply(3004)
-        self.update_motion_flags(suppress_end_of_movement=True)
-
-    def pause_queue(self) -> None:
-        """Stop where the robot is and keep the rest of the move for ResumeMotion."""
-        self.paused = True
-        active = self.halt_motion()
-        if active is not None and active.resume is not None:
-            resume = active.resume
-            if resume.name == "Delay" and isinstance(active.segment, HoldSegment):
-                elapsed = self.now() - active.segment.start_time
-                resume.remaining = max(0.0, active.segment.duration - elapsed)
-            self.motion.queue.appendleft(resume)
+        self.motion.update_motion_flags(suppress_end_of_movement=True)
 
     def cmd_ResumeMotion(self, inv: Invocation) -> None:
         """RC › ResumeMotion (p. 203): [2043]; also resets the stops awaiting it (§3.3.2, §3.3.4, §3.3.6)."""
-        present = [code for code in RESUME_MOTION_STOPS if self.safety[code] == 1]
-        if present:
-            # The stop is still present: resuming is not possible (CY: no active safety stop signal).
-            self.set_safety_state(present[0], 1, repeat=True)
+        if not self.safety.resume_motion_stops():
             return
-        for code in sorted(RESUME_MOTION_STOPS):
-            if self.safety[code] == 2:
-                self.set_safety_state(code, 0)
-        if self.safety[3087] == 0:
-            self.minor_error_active = False
-        self.paused = False
+        self.motion.paused = False
         self.reply(2043)
-        self.pump()
+        self.motion.pump()
 
     def cmd_ClearMotion(self, inv: Invocation) -> None:
         """RC › ClearMotion (p. 193): [2044] (both ports, Table 3), pending checkpoints → [3040]."""
-        self.stop_and_clear()
-        self.paused = True
+        self.motion.stop_and_clear()
+        self.motion.paused = True
         self.emit(2044, self.text_for(2044), control=True, monitoring=True)
-        self.update_motion_flags()
+        self.motion.update_motion_flags()
 
     def cmd_ResetPStop2(self, inv: Invocation) -> None:
         """Deprecated name of the P-Stop 2 reset (vendor client, facts §8.3 P-6): same as ResumeMotion."""
@@ -248,7 +252,7 @@ class Robot(RobotCore):
         """RC › ActivateSim (p. 192): only while deactivated ([1027]); m = 0 disables."""
         if self.activated:
             raise CommandRefused(1027)
-        mode = inv.integer(0) if inv.values else int(self.setting_number("SetSimModeCfg"))
+        mode = inv.integer(0) if inv.values else int(self.settings.number("SetSimModeCfg"))
         if mode not in (0, 1, 2):
             raise CommandRefused(1003)
         self.simulation_mode = mode
@@ -264,36 +268,36 @@ class Robot(RobotCore):
     def cmd_SetEob(self, inv: Invocation) -> None:
         """RC › SetEob (p. 205): [2054] enabled / [2055] disabled; kept until reboot."""
         enabled = self._flag(inv)
-        self.store_setting("SetEob", (enabled,))
+        self.settings.store_values("SetEob", (enabled,))
         self.reply(2054 if enabled else 2055)
 
     def cmd_SetEom(self, inv: Invocation) -> None:
         """RC › SetEom (p. 206): [2052] enabled / [2053] disabled; kept until reboot."""
         enabled = self._flag(inv)
-        self.store_setting("SetEom", (enabled,))
+        self.settings.store_values("SetEom", (enabled,))
         self.reply(2052 if enabled else 2053)
 
     def cmd_SetCtrlPortMonitoring(self, inv: Invocation) -> None:
         """RC › SetCtrlPortMonitoring (p. 204): [2096]; the monitoring stream is copied to the control
         port. Enabling it also sends the state messages, which the vendor client waits for ([2007])."""
         enabled = self._flag(inv)
-        self.ctrl_port_monitoring = bool(enabled)
+        self.connections.ctrl_port_monitoring = bool(enabled)
         text = "Monitoring on control port enabled" if enabled else "Monitoring on control port disabled"
         self.reply(2096, text)
         if enabled:
-            for code, body in self.connection_state_messages():
+            for code, body in self.monitoring.connection_state_messages():
                 self.reply(code, body)
 
     def cmd_SetMonitoringInterval(self, inv: Invocation) -> None:
         """RC › SetMonitoringInterval (p. 207): t in s within the profile range (0.001–1)."""
         self._expect(inv, 1)
         interval = inv.number(0)
-        limits = self.catalog.monitoring_interval
-        if (limits.minimum is not None and interval < limits.minimum - 1e-12) or (
-            limits.maximum is not None and interval > limits.maximum + 1e-12
+        limits = self.spec.monitoring_interval()
+        if (limits.min is not None and interval < limits.min - 1e-12) or (
+            limits.max is not None and interval > limits.max + 1e-12
         ):
             raise CommandRefused(1003)
-        self.monitoring_interval = interval
+        self.monitoring.interval = interval
         self.monitoring_interval_changed()
         code = self.reply_code(inv, 2085)
         if code == 2116:
@@ -308,16 +312,16 @@ class Robot(RobotCore):
 
     def cmd_GetMonitoringInterval(self, inv: Invocation) -> None:
         """DR › GetMonitoringInterval (p. 242): [2116][t]."""
-        self.reply(self.reply_code(inv, 2116), self.format_value(self.monitoring_interval))
+        self.reply(self.reply_code(inv, 2116), self.format_value(self.monitoring.interval))
 
     def cmd_SetRealTimeMonitoring(self, inv: Invocation) -> None:
         """RC › SetRealTimeMonitoring (p. 209): codes or names or All; replaces the set; [2117][codes]."""
-        self.realtime_codes = self.resolve_realtime_items(inv.values)
-        self.reply(self.reply_code(inv, 2117), ",".join(str(c) for c in self.realtime_codes))
+        self.monitoring.realtime_codes = self.monitoring.resolve_realtime_items(inv.values)
+        self.reply(self.reply_code(inv, 2117), ",".join(str(c) for c in self.monitoring.realtime_codes))
 
     def cmd_GetRealTimeMonitoring(self, inv: Invocation) -> None:
         """DR › GetRealTimeMonitoring (p. 253): [2117][enabled codes] (may be empty)."""
-        self.reply(self.reply_code(inv, 2117), ",".join(str(c) for c in self.realtime_codes))
+        self.reply(self.reply_code(inv, 2117), ",".join(str(c) for c in self.monitoring.realtime_codes))
 
     def cmd_SyncCmdQueue(self, inv: Invocation) -> None:
         """RC › SyncCmdQueue (p. 218): [2097][n], a marker in the reply stream."""
@@ -330,7 +334,7 @@ class Robot(RobotCore):
         """RC › SetRtc (p. 212): sets the wall clock; the reply is not determinable (errata I-14)."""
         self._expect(inv, 1)
         self.rtc_offset = inv.number(0) - time.time()
-        rule = inv.rule
+        rule = inv.spec
         if rule is not None and rule.replies:
             self.reply(rule.replies[0], command_text=inv.text)
 
@@ -346,11 +350,11 @@ class Robot(RobotCore):
         if timeout < 0 or timeout > (2**32 - 2) / 1000:
             raise CommandRefused(1003)
         if timeout == 0:
-            self.cancel_watchdog()
+            self.connections.cancel_watchdog()
             self.reply(self.reply_code(inv, 2177), "0")
             return
-        first = self.watchdog_timeout == 0
-        self.arm_watchdog(timeout)
+        first = self.connections.watchdog_timeout == 0
+        self.connections.arm_watchdog(timeout)
         if first:
             self.reply(self.reply_code(inv, 2177), "1")
 
@@ -360,24 +364,20 @@ class Robot(RobotCore):
         scale = inv.number(0)
         if not 0.001 <= scale <= 100:
             raise CommandRefused(1003)
-        self.store_setting("SetTimeScaling", (scale,))
+        self.settings.store_values("SetTimeScaling", (scale,))
         self.reply(2015, self.format_value(scale))
         self.emit(2015, self.format_value(scale), control=False, monitoring=True)
 
     def cmd_GetTimeScaling(self, inv: Invocation) -> None:
         """DR › GetTimeScaling (p. 259): [2015][p]."""
-        self.reply(self.reply_code(inv, 2015), self.format_value(self.setting_number("SetTimeScaling")))
+        self.reply(self.reply_code(inv, 2015), self.format_value(self.settings.number("SetTimeScaling")))
 
     def cmd_SetRecoveryMode(self, inv: Invocation) -> None:
         """RC › SetRecoveryMode (p. 211): [2049] on / [2050] off, also chg on monitoring (Table 3)."""
         enabled = self._flag(inv)
-        self.store_setting("SetRecoveryMode", (enabled,))
+        self.settings.store_values("SetRecoveryMode", (enabled,))
         code = 2049 if enabled else 2050
         self.emit_state(code, self.text_for(code))
-
-    def cmd_GetRecoveryMode(self, inv: Invocation) -> None:
-        """DR › GetRecoveryMode (p. 254): [2122][e]."""
-        self.reply(self.reply_code(inv, 2122), str(int(self.setting_number("SetRecoveryMode"))))
 
     def cmd_RebootRobot(self, inv: Invocation) -> None:
         """RC › RebootRobot (p. 201): only while deactivated; every connection is closed (§3.3.8)."""
@@ -386,18 +386,12 @@ class Robot(RobotCore):
 
     def reboot(self) -> None:
         """Restart: boot defaults, connections closed, [3083][2] until the Reset button (§3.3.8)."""
-        self.cancel_watchdog()
-        if self.motion.timer is not None:
-            self.motion.timer.cancel()
-            self.motion.timer = None
+        self.connections.cancel_watchdog()
+        self.motion.cancel_timer()
         self.link.close_all()
         self.boot()
-        self.safety[3083] = 2
+        self.safety.states[3083] = 2  # §3.3.8: the reboot stop awaits the Reset button
         self.monitoring_interval_changed()
-
-    def cmd_LogTrace(self, inv: Invocation) -> None:
-        """RC › LogTrace (p. 198): the reply is not stated; the chapter's generic [2085]."""
-        self.reply(self.reply_code(inv, 2085), command_text=inv.text)
 
     def cmd_TcpDump(self, inv: Invocation) -> None:
         """RC › TcpDump (p. 219): [3035] now, [3036] at the end of the capture."""
@@ -449,8 +443,8 @@ class Robot(RobotCore):
             raise CommandRefused(3020)  # Table 1: "Offline program … is invalid" (reported damaged, [3014])
         self.reply(2063, f"Offline program {name} started.")
         for item in program:
-            self.enqueue(QueuedCommand(item.name, item.values, item.text))
-        self.enqueue(QueuedCommand("_EndOfProgram", (), ""))
+            self.motion.enqueue(QueuedCommand(item.name, item.values, item.text))
+        self.motion.enqueue(QueuedCommand("_EndOfProgram", (), ""))
 
     def run__EndOfProgram(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
         self.reply(3013)
@@ -477,126 +471,17 @@ class Robot(RobotCore):
 
     def cmd_GetProductType(self, inv: Invocation) -> None:
         """DR › GetProductType (p. 251): [2084][MCS500]."""
-        self.reply(self.reply_code(inv, 2084), self.catalog.product_type)
-
-    def cmd_GetJoints(self, inv: Invocation) -> None:
-        """Legacy GetJoints (RT p. 281 note): [2026][θ1,θ2,d3,θ4] without timestamp."""
-        self.reply(2026, self.format_values(self.current_joints()))
-
-    def cmd_GetPose(self, inv: Invocation) -> None:
-        """Legacy GetPose (RT p. 277 note): [2027][x,y,z,γ] without timestamp."""
-        self.reply(2027, self.format_values(self.current_pose().as_tuple()))
-
-    def realtime_request(self, inv: Invocation) -> None:
-        code = inv.rule.replies[0] if inv.rule is not None and inv.rule.replies else None
-        if code is None:
-            raise CommandRefused(1001)  # commands.yaml names no real-time code for it
-        body = self.realtime_body(code, self.now())
-        if body is None:
-            raise CommandRefused(1001)
-        self.reply(code, body)
-
-    def cmd_GetRtTargetJointPos(self, inv: Invocation) -> None:
-        """RT › GetRtTargetJointPos (p. 281): [2200][t,θ1,θ2,d3,θ4]."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtTargetCartPos(self, inv: Invocation) -> None:
-        """RT › GetRtTargetCartPos (p. 277): [2201][t,x,y,z,γ]."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtTargetJointVel(self, inv: Invocation) -> None:
-        """RT › GetRtTargetJointVel (p. 283): [2202]."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtTargetJointTorq(self, inv: Invocation) -> None:
-        """RT › GetRtTargetJointTorq (p. 282): [2203]."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtTargetCartVel(self, inv: Invocation) -> None:
-        """RT › GetRtTargetCartVel (p. 278): [2204]."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtTargetConf(self, inv: Invocation) -> None:
-        """RT › GetRtTargetConf (p. 279): [2208][t,ce]."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtTargetConfTurn(self, inv: Invocation) -> None:
-        """RT › GetRtTargetConfTurn (p. 280): [2209][t,ct]."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtJointPos(self, inv: Invocation) -> None:
-        """RT › GetRtJointPos (p. 274): [2210]; the emulated encoders follow the target exactly."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtCartPos(self, inv: Invocation) -> None:
-        """RT › GetRtCartPos (p. 270): [2211]."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtJointVel(self, inv: Invocation) -> None:
-        """RT › GetRtJointVel (p. 276): [2212]."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtJointTorq(self, inv: Invocation) -> None:
-        """RT › GetRtJointTorq (p. 275): [2213]."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtCartVel(self, inv: Invocation) -> None:
-        """RT › GetRtCartVel (p. 271): [2214]."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtConf(self, inv: Invocation) -> None:
-        """RT › GetRtConf (p. 272): [2218][t,ce]."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtConfTurn(self, inv: Invocation) -> None:
-        """RT › GetRtConfTurn (p. 273): [2219][t,ct]."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtWrf(self, inv: Invocation) -> None:
-        """RT › GetRtWrf (p. 285): [2228][t,x,y,z,γ]."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtTrf(self, inv: Invocation) -> None:
-        """RT › GetRtTrf (p. 284): [2229][t,x,y,z,γ]."""
-        self.realtime_request(inv)
-
-    def cmd_GetRtVacuumPressure(self, inv: Invocation) -> None:
-        """OA › GetRtVacuumPressure (p. 316): [2343][t,p]."""
-        self.realtime_request(inv)
-
-    def setting_request(self, inv: Invocation) -> None:
-        """A data request of a stored setting: the setter whose commands.yaml ``readback`` it is, answered
-        with the request's ``replies`` code (errata I-2, I-3, I-4: commands.yaml wins)."""
-        setter = self.catalog.readback_of(inv.name)
-        if setter is None:
-            raise CommandRefused(1001)
-        self.reply(self.reply_code(inv, 2085), self.format_values(self.setting(setter.name)))
-
-    def handler_for(self, name: str) -> Callable[[Invocation], None] | None:
-        """``cmd_<Name>``, else the stored-setting reader for a Get* that commands.yaml names as a
-        setter's ``readback``."""
-        handler = super().handler_for(name)
-        if handler is None and name.startswith("Get") and self.catalog.readback_of(name) is not None:
-            return self.setting_request
-        return handler
+        self.reply(self.reply_code(inv, 2084), self.spec.product_type())
 
     def cmd_GetConf(self, inv: Invocation) -> None:
         """DR › GetConf (p. 232): [2029][ce], or [2029][*] with automatic selection."""
-        auto = int(self.setting_number("SetAutoConf")) == 1
-        self.reply(self.reply_code(inv, 2029), "*" if auto else str(int(self.setting_number("SetConf"))))
+        auto = int(self.settings.number("SetAutoConf")) == 1
+        self.reply(self.reply_code(inv, 2029), "*" if auto else str(int(self.settings.number("SetConf"))))
 
     def cmd_GetConfTurn(self, inv: Invocation) -> None:
         """DR › GetConfTurn (p. 233): [2036][ct], or [2036][*] with automatic selection."""
-        auto = int(self.setting_number("SetAutoConfTurn")) == 1
-        self.reply(self.reply_code(inv, 2036), "*" if auto else str(int(self.setting_number("SetConfTurn"))))
-
-    def cmd_GetAutoConf(self, inv: Invocation) -> None:
-        """DR › GetAutoConf (p. 223): [2028][e]."""
-        self.reply(self.reply_code(inv, 2028), str(int(self.setting_number("SetAutoConf"))))
-
-    def cmd_GetAutoConfTurn(self, inv: Invocation) -> None:
-        """DR › GetAutoConfTurn (p. 224): [2031][e]."""
-        self.reply(self.reply_code(inv, 2031), str(int(self.setting_number("SetAutoConfTurn"))))
+        auto = int(self.settings.number("SetAutoConfTurn")) == 1
+        self.reply(self.reply_code(inv, 2036), "*" if auto else str(int(self.settings.number("SetConfTurn"))))
 
     def _joint_number(self, inv: Invocation) -> int:
         self._expect(inv, 1)
@@ -615,7 +500,7 @@ class Robot(RobotCore):
     def cmd_GetModelJointLimits(self, inv: Invocation) -> None:
         """DR › GetModelJointLimits (p. 241): [2113][n,min,max], the factory limits."""
         joint = self._joint_number(inv)
-        limits = self.catalog.joint_limits
+        limits = self.factory_joint_limits
         body = f"{joint},{self.format_values((limits.lower[joint - 1], limits.upper[joint - 1]))}"
         self.reply(self.reply_code(inv, 2113), body)
 
@@ -626,7 +511,7 @@ class Robot(RobotCore):
         low, high = inv.number(1), inv.number(2)
         if not 1 <= joint <= 4:
             raise CommandRefused(1003)
-        factory = self.catalog.joint_limits
+        factory = self.factory_joint_limits
         if low == 0 and high == 0:
             self.store.delete(f"joint_limits.{joint}")
         else:
@@ -638,15 +523,9 @@ class Robot(RobotCore):
     def cmd_SetJointLimitsCfg(self, inv: Invocation) -> None:
         """CC › SetJointLimitsCfg (p. 183): [2093][User-defined joint limits enabled./disabled.]."""
         enabled = self._flag(inv)
-        self.store_setting("SetJointLimitsCfg", (enabled,))
+        self.settings.store_values("SetJointLimitsCfg", (enabled,))
         state = "enabled" if enabled else "disabled"
         self.reply(self.reply_code(inv, 2093), f"User-defined joint limits {state}.")
-
-    def cmd_SetCalibrationCfg(self, inv: Invocation) -> None:
-        """CC › SetCalibrationCfg (p. 181): [2170][e]."""
-        enabled = self._flag(inv)
-        self.store_setting("SetCalibrationCfg", (enabled,))
-        self.reply(self.reply_code(inv, 2170), str(enabled))
 
     def cmd_GetRobotCalibrated(self, inv: Invocation) -> None:
         """DR › GetRobotCalibrated (p. 255): [2122][1] (errata I-5: same code as GetRecoveryMode)."""
@@ -654,7 +533,7 @@ class Robot(RobotCore):
 
     def cmd_GetNetworkOptions(self, inv: Invocation) -> None:
         """DR › GetNetworkOptions (p. 248): [2119][n1,n2..n6] (n2–n6 unused)."""
-        keep_alive = int(self.setting_number("SetNetworkOptions"))
+        keep_alive = int(self.settings.number("SetNetworkOptions"))
         self.reply(self.reply_code(inv, 2119), f"{keep_alive},0,0,0,0,0")
 
     def cmd_GetCmdPendingCount(self, inv: Invocation) -> None:
@@ -663,11 +542,11 @@ class Robot(RobotCore):
 
     def cmd_GetCheckpoint(self, inv: Invocation) -> None:
         """DR › GetCheckpoint (p. 230): [2157][n] last reached."""
-        self.reply(self.reply_code(inv, 2157), str(self.last_checkpoint))
+        self.reply(self.reply_code(inv, 2157), str(self.motion.last_checkpoint))
 
     def cmd_GetCheckpointDiscarded(self, inv: Invocation) -> None:
         """DR › GetCheckpointDiscarded (p. 231): [2149][n] most recently discarded."""
-        self.reply(self.reply_code(inv, 2149), str(self.last_discarded_checkpoint))
+        self.reply(self.reply_code(inv, 2149), str(self.motion.last_discarded_checkpoint))
 
     def cmd_GetSafetyStopStatus(self, inv: Invocation) -> None:
         """RT › GetSafetyStopStatus (p. 287): [n][s] for one of the safety-signal codes."""
@@ -675,107 +554,48 @@ class Robot(RobotCore):
         code = inv.integer(0)
         if code not in SAFETY_CODES:
             raise CommandRefused(1003)
-        self.reply(code, str(self.safety[code]))
+        self.reply(code, str(self.safety.states[code]))
 
     def cmd_GetOperationMode(self, inv: Invocation) -> None:
         """RT › GetOperationMode (p. 268): [m] 0 locked, 1 automatic, 2 manual (errata I-4)."""
-        self.reply(self.reply_code(inv, 2176), str(self.operation_mode))
+        self.reply(self.reply_code(inv, 2176), str(self.safety.operation_mode))
 
     def cmd_GetTorqueLimitsStatus(self, inv: Invocation) -> None:
         """RT › GetTorqueLimitsStatus (p. 289): [3028][s]."""
-        self.reply(self.reply_code(inv, 3028), str(int(self.torque_limit_exceeded)))
-
-    def cmd_GetCollisionStatus(self, inv: Invocation) -> None:
-        """WZ › GetCollisionStatus (p. 293): [2182][v,g1,oid1,g2,oid2]; no collision is emulated."""
-        self.reply(self.reply_code(inv, 2182), "0,0,0,0,0")
-
-    def cmd_GetWorkZoneStatus(self, inv: Invocation) -> None:
-        """WZ › GetWorkZoneStatus (p. 297): [2183][v,g,oid]."""
-        self.reply(self.reply_code(inv, 2183), "0,0,0")
+        self.reply(self.reply_code(inv, 3028), str(int(self.safety.torque_limit_exceeded)))
 
     # ----------------------------------------------------------------------------------------------
-    # Persistent configuration setters (CC and WZ chapters)
+    # Persistent configuration setters (CC and WZ chapters); the others are plain (plain_command)
     # ----------------------------------------------------------------------------------------------
-    def configuration_setter(self, inv: Invocation) -> None:
-        if inv.name == "SetWorkZoneLimits":
-            values = inv.numbers()
-            if len(values) != 6:
-                raise CommandRefused(1003)
-            if all(v == 0 for v in values):
-                self.store_setting(inv.name, self.default_of(inv.name))
-            elif not all(values[i] < values[i + 3] for i in range(3)):
-                raise CommandRefused(1003)
-            else:
-                self.store_setting(inv.name, values)
-        else:
-            self.store_setting(inv.name, inv.values)
-        self.reply(self.reply_code(inv, 2085), command_text=inv.text)
-        # commands.yaml ``emits``: the changed configuration's code, on the monitoring port (Table 3 chg).
-        for code in inv.rule.emits if inv.rule is not None else ():
-            self.emit(code, self.format_values(self.setting(inv.name)), control=False, monitoring=True)
-
-    def cmd_SetPStop2Cfg(self, inv: Invocation) -> None:
-        """CC › SetPStop2Cfg (p. 185): l ∈ {2 pause, 3 clear}; [2178]."""
-        self.configuration_setter(inv)
-
-    def cmd_SetSimModeCfg(self, inv: Invocation) -> None:
-        """CC › SetSimModeCfg (p. 187): [2188]."""
-        self.configuration_setter(inv)
-
-    def cmd_SetWorkZoneCfg(self, inv: Invocation) -> None:
-        """WZ › SetWorkZoneCfg (p. 300): [2164]; chg [2163] on monitoring."""
-        self.configuration_setter(inv)
-
     def cmd_SetWorkZoneLimits(self, inv: Invocation) -> None:
         """WZ › SetWorkZoneLimits (p. 301): min < max on each axis, zeros restore; [2166]; chg [2165]."""
-        self.configuration_setter(inv)
-
-    def cmd_SetToolSphere(self, inv: Invocation) -> None:
-        """WZ › SetToolSphere (p. 299): [2168]; chg [2167]."""
-        self.configuration_setter(inv)
-
-    def cmd_SetCollisionCfg(self, inv: Invocation) -> None:
-        """WZ › SetCollisionCfg (p. 298): [2180]; chg [2181]."""
-        self.configuration_setter(inv)
-
-    def cmd_SetRobotName(self, inv: Invocation) -> None:
-        """CC › SetRobotName (p. 186): ≤ 63 letters, digits, hyphens, not starting with a hyphen."""
-        name = str(inv.values[0]) if inv.values else ""
-        if (
-            not (0 < len(name) <= 63)
-            or name.startswith("-")
-            or not all(c.isalnum() or c == "-" for c in name)
-        ):
+        values = inv.numbers()
+        if len(values) != 6:
             raise CommandRefused(1003)
-        self.configuration_setter(inv)
-
-    def cmd_SetNetworkOptions(self, inv: Invocation) -> None:
-        """CC › SetNetworkOptions (p. 184): keep-alive 0–60 s."""
-        self.configuration_setter(inv)
-
-    def cmd_EnableEtherNetIp(self, inv: Invocation) -> None:
-        """CC › EnableEtherNetIp (p. 179)."""
-        self.configuration_setter(inv)
-
-    def cmd_EnableProfinet(self, inv: Invocation) -> None:
-        """CC › EnableProfinet (p. 180)."""
-        self.configuration_setter(inv)
+        if all(v == 0 for v in values):
+            self.settings.store_values(inv.name, self.settings.default_of(inv.name))
+        elif not all(values[i] < values[i + 3] for i in range(3)):
+            raise CommandRefused(1003)
+        else:
+            self.settings.store_values(inv.name, values)
+        self.reply(self.reply_code(inv, GENERIC_SUCCESS), command_text=inv.text)
+        self.announce_setting(inv)
 
     # ----------------------------------------------------------------------------------------------
     # MVK01 vacuum and I/O module (OA chapter); reached only when the module is configured present
     # ----------------------------------------------------------------------------------------------
     def cmd_GetIoSim(self, inv: Invocation) -> None:
         """OA › GetIoSim (p. 308): [2056][bid,e]."""
-        self.reply(self.reply_code(inv, 2056), f"1,{int(self.setting_number('SetIoSim'))}")
+        self.reply(self.reply_code(inv, 2056), f"1,{int(self.settings.number('SetIoSim'))}")
 
     def cmd_SetIoSim(self, inv: Invocation) -> None:
         """OA › SetIoSim (p. 328): [2056][bid,e]."""
-        self.store_setting("SetIoSim", (inv.integer(1),))
+        self.settings.store_values("SetIoSim", (inv.integer(1),))
         self.reply(self.reply_code(inv, 2056), f"1,{inv.integer(1)}")
 
     def cmd_GetRtIoStatus(self, inv: Invocation) -> None:
         """OA › GetRtIoStatus (p. 314): [2330][t,bid,present,simMode,errorCode]."""
-        sim = int(self.setting_number("SetIoSim"))
+        sim = int(self.settings.number("SetIoSim"))
         self.reply(self.reply_code(inv, 2330), f"{self.timestamp_us()},1,1,{sim},0")
 
     def cmd_GetRtInputState(self, inv: Invocation) -> None:
@@ -875,74 +695,11 @@ class Robot(RobotCore):
     # ----------------------------------------------------------------------------------------------
     # Queued commands (MC chapter): receipt
     # ----------------------------------------------------------------------------------------------
-    def _queued(self, inv: Invocation) -> None:
-        self.queue_command(inv)
-
-    def cmd_MoveJoints(self, inv: Invocation) -> None:
-        """MC › MoveJoints (p. 130): queued; limits are checked when it executes (1007)."""
-        self._queued(inv)
-
-    def cmd_MoveJointsRel(self, inv: Invocation) -> None:
-        """MC › MoveJointsRel (p. 132)."""
-        self._queued(inv)
-
-    def cmd_MoveJointsVel(self, inv: Invocation) -> None:
-        """MC › MoveJointsVel (p. 133)."""
-        self._queued(inv)
-
-    def cmd_MovePose(self, inv: Invocation) -> None:
-        """MC › MovePose (p. 142)."""
-        self._queued(inv)
-
-    def cmd_MoveJump(self, inv: Invocation) -> None:
-        """MC › MoveJump (p. 134)."""
-        self._queued(inv)
-
-    def cmd_MoveLin(self, inv: Invocation) -> None:
-        """MC › MoveLin (p. 136)."""
-        self._queued(inv)
-
-    def cmd_MoveLinRelTrf(self, inv: Invocation) -> None:
-        """MC › MoveLinRelTrf (p. 138)."""
-        self._queued(inv)
-
-    def cmd_MoveLinRelWrf(self, inv: Invocation) -> None:
-        """MC › MoveLinRelWrf (p. 139)."""
-        self._queued(inv)
-
-    def cmd_MoveLinVelTrf(self, inv: Invocation) -> None:
-        """MC › MoveLinVelTrf (p. 140)."""
-        self._queued(inv)
-
-    def cmd_MoveLinVelWrf(self, inv: Invocation) -> None:
-        """MC › MoveLinVelWrf (p. 141)."""
-        self._queued(inv)
-
     def cmd_Delay(self, inv: Invocation) -> None:
         """MC › Delay (p. 129): a pause after the preceding motions; t ≥ 0 (range not stated)."""
         if inv.values and inv.number(0) < 0:
             raise CommandRefused(1003)
-        self._queued(inv)
-
-    def cmd_SetCheckpoint(self, inv: Invocation) -> None:
-        """MC › SetCheckpoint (p. 151): n 1–8000 (the vendor client also uses 8001–8191, facts P-7)."""
-        self._expect(inv, 1)
-        number = inv.integer(0)
-        rule = inv.rule
-        upper = 8191.0
-        if rule is not None and rule.args and rule.args[0].max is not None:
-            upper = max(rule.args[0].max, 8191.0)
-        if not 1 <= number <= upper:
-            raise CommandRefused(1003)
-        self.queue_command(Invocation(inv.name, inv.command, inv.text, (number,), inv.rule))
-
-    def validate_arguments(self, rule: CommandRule | None, args: tuple[str, ...]) -> tuple[Value, ...]:
-        if rule is not None and rule.name == "SetCheckpoint" and len(args) == 1:
-            # The vendor client's internal checkpoints 8001–8191 exceed the manual's 1–8000 (facts P-7).
-            number = parse_float(args[0])
-            if number is not None and number.is_integer() and 8000 < number <= 8191:
-                return (int(number),)
-        return super().validate_arguments(rule, args)
+        self.queue_command(inv)
 
     # ----------------------------------------------------------------------------------------------
     # Queued commands: execution (called by the motion queue, RobotCore.pump)
@@ -953,44 +710,44 @@ class Robot(RobotCore):
             result: ActiveSegment | None = runner(item, now)
             return result
         if item.name.startswith("Set"):
-            self.active_settings[item.name] = item.values
+            self.settings.apply(item.name, item.values)
         return None
 
     def run_SetCheckpoint(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
-        self.checkpoint_reached(int(float(item.values[0])))
+        self.motion.checkpoint_reached(int(float(item.values[0])))
         return None
 
     def run_SetConf(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
         """MC › SetConf (p. 153): also disables automatic posture selection."""
-        self.active_settings["SetConf"] = item.values
-        self.active_settings["SetAutoConf"] = (0,)
-        self.settings.setdefault("SetAutoConf", (0,))
+        self.settings.apply("SetConf", item.values)
+        self.settings.apply("SetAutoConf", (0,))
+        self.settings.received.setdefault("SetAutoConf", (0,))
         return None
 
     def run_SetConfTurn(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
         """MC › SetConfTurn (p. 154): also disables automatic turn selection."""
-        self.active_settings["SetConfTurn"] = item.values
-        self.active_settings["SetAutoConfTurn"] = (0,)
+        self.settings.apply("SetConfTurn", item.values)
+        self.settings.apply("SetAutoConfTurn", (0,))
         return None
 
     def run_SetAutoConf(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
         """MC › SetAutoConf (p. 143): 0 makes the posture reached so far the desired one."""
-        self.active_settings["SetAutoConf"] = item.values
+        self.settings.apply("SetAutoConf", item.values)
         if int(float(item.values[0])) == 0:
-            self.active_settings["SetConf"] = (self.elbow() or 1,)
+            self.settings.apply("SetConf", (self.elbow() or 1,))
         return None
 
     def run_SetAutoConfTurn(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
         """MC › SetAutoConfTurn (p. 145): 0 makes the current turn the desired one."""
-        self.active_settings["SetAutoConfTurn"] = item.values
+        self.settings.apply("SetAutoConfTurn", item.values)
         if int(float(item.values[0])) == 0:
-            self.active_settings["SetConfTurn"] = (self.turn(),)
+            self.settings.apply("SetConfTurn", (self.turn(),))
         return None
 
     def run_SetMoveMode(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
         """MC › SetMoveMode (p. 167): chg [2189] on monitoring when the mode changes (Table 3)."""
-        changed = self.active("SetMoveMode") != item.values
-        self.active_settings["SetMoveMode"] = item.values
+        changed = self.settings.active("SetMoveMode") != item.values
+        self.settings.apply("SetMoveMode", item.values)
         if changed:
             self.emit(2189, self.format_values(item.values), control=False, monitoring=True)
         return None
@@ -1004,22 +761,25 @@ class Robot(RobotCore):
     # -- joint-space moves -------------------------------------------------------------------------
     def time_scale(self) -> float:
         """SetTimeScaling slows everything without changing paths (RC p. 213)."""
-        return max(self.setting_number("SetTimeScaling") / 100.0, TIME_SCALED_MIN)
+        return max(self.settings.number("SetTimeScaling") / 100.0, TIME_SCALED_MIN)
 
     def joint_speed_and_accel(self) -> tuple[JointVector, JointVector]:
         """Speeds: SetJointVel capped by SetJointVelLimit; accelerations: SetJointAcc (MC pp. 156–158)."""
         scale = self.time_scale()
-        fraction = min(self.active_number("SetJointVel"), self.active_number("SetJointVelLimit")) / 100.0
-        if self.setting_number("SetRecoveryMode"):
+        fraction = (
+            min(self.settings.active_number("SetJointVel"), self.settings.active_number("SetJointVelLimit"))
+            / 100.0
+        )
+        if self.settings.number("SetRecoveryMode"):
             fraction = min(fraction, RECOVERY_FRACTION)  # recovery mode (RC p. 211)
-        accel_fraction = self.active_number("SetJointAcc") / 100.0
+        accel_fraction = self.settings.active_number("SetJointAcc") / 100.0
         speed = tuple(v * fraction * scale for v in self.config.max_joint_speed)
         accel = tuple(a * accel_fraction * scale * scale for a in self.config.max_joint_accel)
         return (speed[0], speed[1], speed[2], speed[3]), (accel[0], accel[1], accel[2], accel[3])
 
     def check_joint_limits(self, target: JointVector, item: QueuedCommand) -> None:
         """Table 1 [1007]: a joint is, or would end, outside the user-defined limits (MC p. 130)."""
-        limits = self.catalog.joint_limits if self.setting_number("SetRecoveryMode") else self.joint_limits()
+        limits = self.factory_joint_limits if self.settings.number("SetRecoveryMode") else self.joint_limits()
         index = limits.violation(target)
         if index is not None:
             low, high = limits.lower[index], limits.upper[index]
@@ -1032,8 +792,8 @@ class Robot(RobotCore):
 
     def joint_segment(self, item: QueuedCommand, now: float, target: JointVector) -> ActiveSegment:
         start = self.motion.joints
-        if int(self.active_number("SetMoveMode")) == 1:
-            duration = self.active_number("SetMoveDuration") / self.time_scale()
+        if int(self.settings.active_number("SetMoveMode")) == 1:
+            duration = self.settings.active_number("SetMoveDuration") / self.time_scale()
             fastest = self.fastest_joint_move(start, target)
             if duration < fastest:
                 duration = self.move_duration_too_short(item, duration, fastest)
@@ -1055,7 +815,7 @@ class Robot(RobotCore):
 
     def move_duration_too_short(self, item: QueuedCommand, requested: float, fastest: float) -> float:
         """MC › SetMoveDurationCfg (p. 161): severity 4 is an error [3051]; 0 and 1 move at top speed."""
-        if int(self.active_number("SetMoveDurationCfg")) == 4:
+        if int(self.settings.active_number("SetMoveDurationCfg")) == 4:
             text = (
                 f"Move duration too short: {self.format_value(requested, 3)} s is too short. "
                 f"Fastest possible is {self.format_value(fastest, 3)} s. Command: '{item.text}'"
@@ -1087,20 +847,20 @@ class Robot(RobotCore):
         return self.joint_segment(item, now, target)
 
     def desired_elbow(self) -> int | None:
-        if int(self.active_number("SetAutoConf")) == 1:
+        if int(self.settings.active_number("SetAutoConf")) == 1:
             return None
-        return int(self.active_number("SetConf")) or None
+        return int(self.settings.active_number("SetConf")) or None
 
     def apply_desired_turn(self, joints: JointVector) -> JointVector:
         """Keep θ4 in the desired turn when automatic turn selection is off (MC › SetConfTurn)."""
-        if int(self.active_number("SetAutoConfTurn")) == 1:
+        if int(self.settings.active_number("SetAutoConfTurn")) == 1:
             return joints
-        wanted = int(self.active_number("SetConfTurn"))
+        wanted = int(self.settings.active_number("SetConfTurn"))
         theta4 = joints[3] + 360.0 * (wanted - turn_configuration(joints[3]))
         return (joints[0], joints[1], joints[2], theta4)
 
     def solve_pose(self, target: Pose, near: JointVector, elbow: int | None) -> JointVector | None:
-        limits = self.catalog.joint_limits if self.setting_number("SetRecoveryMode") else self.joint_limits()
+        limits = self.factory_joint_limits if self.settings.number("SetRecoveryMode") else self.joint_limits()
         return self.kinematics.joints_for(
             target, self.frame("SetWrf"), self.frame("SetTrf"), near, limits, elbow
         )
@@ -1160,15 +920,15 @@ class Robot(RobotCore):
             end_ok = solve(target, start_joints) is not None
             raise self.unreachable(item, along_path=end_ok)
         scale = self.time_scale()
-        if int(self.active_number("SetMoveMode")) == 1:
-            profile = TrapezoidProfile.for_duration(self.active_number("SetMoveDuration") / scale)
+        if int(self.settings.active_number("SetMoveMode")) == 1:
+            profile = TrapezoidProfile.for_duration(self.settings.active_number("SetMoveDuration") / scale)
         else:
-            accel = self.active_number("SetCartAcc") / 100.0
+            accel = self.settings.active_number("SetCartAcc") / 100.0
             profile = cartesian_move_profile(
                 start_pose,
                 target,
-                self.active_number("SetCartLinVel") * scale,
-                self.active_number("SetCartAngVel") * scale,
+                self.settings.active_number("SetCartLinVel") * scale,
+                self.settings.active_number("SetCartAngVel") * scale,
                 DEFAULT_MAX_CART_LINEAR_ACCEL * accel * scale * scale,
                 DEFAULT_MAX_CART_ANGULAR_ACCEL * accel * scale * scale,
             )
@@ -1195,7 +955,7 @@ class Robot(RobotCore):
     # -- velocity moves ----------------------------------------------------------------------------
     def velocity_timeout(self) -> float:
         """MC › SetVelTimeout (p. 176), affected by SetTimeScaling."""
-        return self.active_number("SetVelTimeout") / self.time_scale()
+        return self.settings.active_number("SetVelTimeout") / self.time_scale()
 
     def run_MoveJointsVel(self, item: QueuedCommand, now: float) -> ActiveSegment | None:
         """MC › MoveJointsVel (p. 133): constant velocity for the timeout; stops before a joint limit."""
@@ -1242,196 +1002,3 @@ class Robot(RobotCore):
         if value not in (0, 1):
             raise CommandRefused(1003)
         return value
-
-    # ----------------------------------------------------------------------------------------------
-    # Stimuli: physical events of the stimulus port (docs/contracts.md; §3.3.2–§3.3.11)
-    # ----------------------------------------------------------------------------------------------
-    def power_off_stop(self, code: int) -> None:
-        """A stop that cuts motor power: full stop, queue cleared, deactivated (§3.3.3 E-Stop/P-Stop 1).
-
-        Sends [code][1], [2044] and [2004] (and [3040] for pending checkpoints).
-        """
-        self.set_safety_state(code, 1)
-        if self.activated:
-            self.stop_and_clear()
-            self.emit(2044, self.text_for(2044), control=True, monitoring=True)
-            self.deactivate()
-        self.publish_status()
-
-    def stimulus_estop(self, pressed: bool) -> None:
-        """§3.3.3: E-Stop → [3070][1] + [2044] + [2004]; release → [3070][2]; Reset → [3070][0]."""
-        if pressed:
-            self.power_off_stop(3070)
-        elif self.safety[3070] == 1:
-            self.set_safety_state(3070, 2)
-
-    def stimulus_pstop1(self, asserted: bool) -> None:
-        """§3.3.3: P-Stop 1 (automatic mode) → [3069][1] + [2044] + [2004]; cleared → [3069][2]."""
-        if asserted:
-            self.power_off_stop(3069)
-        elif self.safety[3069] == 1:
-            self.set_safety_state(3069, 2)
-
-    def stimulus_pstop2(self, asserted: bool) -> None:
-        """§3.3.2: P-Stop 2 → [3032][1], stop without brakes; "Clear motion" (SetPStop2Cfg 3) deletes the
-        queue, "Pause motion" (2) keeps it; removal → [3032][2]; ResumeMotion → [2043] + [3032][0]."""
-        if asserted:
-            self.set_safety_state(3032, 1, repeat=True)
-            if self.activated:
-                if int(self.setting_number("SetPStop2Cfg")) == 3:
-                    self.stop_and_clear()
-                else:
-                    self.pause_queue()
-                self.paused = True
-                self.update_motion_flags()
-            self.publish_status()
-        elif self.safety[3032] == 1:
-            self.set_safety_state(3032, 2)
-
-    def stimulus_reset(self) -> None:
-        """Reset button of the power supply: every stop awaiting it goes from 2 to 0 (§3.3.3–§3.3.10)."""
-        for code in sorted(RESET_BUTTON_STOPS):
-            if self.safety[code] == 2:
-                self.set_safety_state(code, 0)
-        if self.safety[3087] == 0:
-            self.minor_error_active = False
-
-    def stimulus_enabling_device(self, pressed: bool) -> None:
-        """§3.3.4: in manual mode, not pressed half-way → [3081][1] and motion paused; pressed → [3081][2]."""
-        self.enabling_device_pressed = pressed
-        if self.operation_mode != 2:
-            return
-        if pressed:
-            if self.safety[3081] == 1:
-                self.set_safety_state(3081, 2)
-        else:
-            self.enabling_device_released()
-
-    def enabling_device_released(self) -> None:
-        self.set_safety_state(3081, 1)
-        if self.activated:
-            self.pause_queue()
-            self.update_motion_flags()
-        self.publish_status()
-
-    def stimulus_operation_mode(self, mode: int) -> None:
-        """§3.3.5: any change → full stop, motor power removed, [3080][1] (Locked) or [3080][2]."""
-        if mode == self.operation_mode:
-            return
-        self.operation_mode = mode
-        # Every change of the key position is a stop of its own, announced even when the previous one
-        # was not reset yet (Manual → Automatic without the Reset button in between).
-        self.set_safety_state(3080, 1 if mode == 0 else 2, repeat=True)
-        if self.activated:
-            self.stop_and_clear()
-            self.emit(2044, self.text_for(2044), control=True, monitoring=True)
-            self.deactivate()
-        if mode == 2 and not self.enabling_device_pressed:
-            self.set_safety_state(3081, 1)
-        elif mode != 2 and self.safety[3081] != 0:
-            self.set_safety_state(3081, 0)
-
-    def stimulus_voltage_fluctuation(self) -> None:
-        """§3.3.7: [3082][1], full stop, motor power removed, then [3082][2]; Reset → [3082][0]."""
-        self.power_off_stop(3082)
-        self.set_safety_state(3082, 2)
-
-    def stimulus_redundancy_fault(self) -> None:
-        """§3.3.9: [3084][1], full stop, motor power removed; only a reboot clears it (CY Table 21)."""
-        self.power_off_stop(3084)
-
-    def stimulus_standstill_fault(self) -> None:
-        """§3.3.10: [3085][1], motor power removed, [3085][2] once stopped; Reset → [3085][0]."""
-        self.power_off_stop(3085)
-        self.loop.call_later(STANDSTILL_STOP_TIME, self._standstill_stopped)
-
-    def _standstill_stopped(self) -> None:
-        if self.safety[3085] == 1:
-            self.set_safety_state(3085, 2)
-
-    def stimulus_minor_error(self, present: bool) -> None:
-        """§3.3.11: [3087][1] (power removed, deactivated); resolved → [3087][2]; a reset → [3087][0]."""
-        if present:
-            self.minor_error_active = True
-            self.power_off_stop(3087)
-        elif self.safety[3087] == 1:
-            self.set_safety_state(3087, 2)
-
-    def stimulus_fault(self, code: int) -> None:
-        """A Table 1 fault the robot raises by itself (stimulus ``fault CODE``), sent on the control port.
-
-        - error mode when activated, cleared by ResetError (§3.3.1; codes.yaml ``enters``): 3005, 3026,
-          3027, 3029, 3037, 3041, 3043, 3044, 3049, and 3045 (not stated; Table 1: "sent when the robot is
-          in error due to an imminent collision");
-        - error mode that ResetError cannot clear — ResetError answers [1025], activation fails until a
-          reboot (``reboot`` stimulus, the power cycle the texts ask for): 3006 and 3046 (``not-resettable``,
-          errata X-5), and the not-stated 3009 ("Restart the robot"), 3047 ("power-cycle the robot") and
-          3050 (power lost: the robot "is going to shutdown"; the emulator does not switch itself off, it
-          stays in this error until the ``reboot`` stimulus stands in for the power coming back);
-        - reported only, no error mode (not stated; neither is a hardware fault of the running robot):
-          3014 (a saved offline program is damaged) and 3042 (the previous firmware update failed).
-
-        While deactivated every fault is reported without error mode (RC › ResetError); a non-resettable
-        one still blocks activation until the reboot.
-        """
-        if code in REPORT_ONLY_FAULTS:
-            if (
-                code == 3014
-            ):  # "a saved offline program is damaged": every saved one, by the emulator's choice
-                self.invalid_programs.update(self.saved_programs)
-            self.reply(code, self.text_for(code))
-            return
-        resettable = code not in NON_RESETTABLE_FAULTS
-        if not resettable:
-            self.hardware_fault = True
-        self.enter_error_mode(code, self.text_for(code), resettable=resettable)
-
-    def stimulus_torque_limit(self, exceeded: bool) -> None:
-        """MC › SetTorqueLimitsCfg (p. 173): severity 1 status [3028]; 2 also pauses; 4 also error [3029]."""
-        severity = int(self.active_number("SetTorqueLimitsCfg"))
-        if exceeded == self.torque_limit_exceeded:
-            return
-        self.torque_limit_exceeded = exceeded
-        if severity == 0:
-            return
-        self.emit_state(3028, str(int(exceeded)))
-        if exceeded and severity == 2 and self.activated:
-            self.pause_queue()
-            self.update_motion_flags()
-            self.publish_status()
-        elif exceeded and severity == 4:
-            self.enter_error_mode(3029, self.text_for(3029))
-
-    def stimulus_drive_overload(self, overloaded: bool) -> None:
-        """Table 3 [3048][flags]: one flag per drive, drive 1 first, 1 when near or in overload; a state
-        message (chg) of the monitoring port. The stimulus overloads drive 1."""
-        if overloaded == self.drive_overload:
-            return
-        self.drive_overload = overloaded
-        flags = [int(overloaded)] + [0] * (len(self.motion.joints) - 1)
-        self.emit(3048, ",".join(str(flag) for flag in flags), control=False, monitoring=True)
-
-    def stimulus_hard_deceleration(self) -> None:
-        """Table 3 [2226][t,hardDecel,linDistance,angDistance]: a hard deceleration starts (1) and, once
-        the robot has stopped, finishes (0) with the distances covered meanwhile (0 for a robot at rest;
-        the units are not stated)."""
-        self.emit(2226, f"{self.timestamp_us()},1,0.000000,0.000000", control=False, monitoring=True)
-        self.stop_and_clear()
-        self.update_motion_flags()
-        self.emit(2226, f"{self.timestamp_us()},0,0.000000,0.000000", control=False, monitoring=True)
-
-    def stimulus_mastering_lost(self, lost: bool) -> None:
-        """Table 1 [1024]: mastering lost (a hardware condition); motion commands are refused meanwhile."""
-        self.mastering_lost = lost
-
-    def stimulus_tool_firmware_outdated(self, outdated: bool) -> None:
-        """Table 1 [3039]: the external tool's firmware must be updated; ActivateRobot fails meanwhile."""
-        self.tool_firmware_outdated = outdated
-
-    def stimulus_firmware_upgrade(self, upgrading: bool) -> None:
-        """Table 1 [3002]: while a firmware upgrade is in progress new control connections are refused."""
-        self.firmware_upgrading = upgrading
-
-    def stimulus_drop_connection(self) -> None:
-        """The robot sees the control connection drop (§3.3.6)."""
-        self.link.close_control()

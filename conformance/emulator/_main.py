@@ -10,9 +10,9 @@ import signal
 import sys
 from pathlib import Path
 
-from conformance.emulator._catalog import SpecsNotLoaded
 from conformance.emulator._config import DEFAULT_FIRMWARE, EmulatorConfig
 from conformance.emulator._server import Emulator
+from conformance.emulator._specs import SpecsNotLoaded
 
 EXIT_OK = 0
 EXIT_USAGE = 2
@@ -39,7 +39,7 @@ def config_from_args(args: argparse.Namespace) -> EmulatorConfig:
 async def serve(config: EmulatorConfig, announce: bool = True) -> int:
     try:
         emulator = (config.emulator_class or Emulator)(config)
-    except SpecsNotLoaded as error:  # no built-in copy of the specs to serve instead (_catalog)
+    except SpecsNotLoaded as error:  # no built-in copy of the specs to serve instead (_specs)
         sys.stderr.write(f"meca-conformance: error: {error}\n")
         return EXIT_USAGE
     try:
@@ -52,7 +52,7 @@ async def serve(config: EmulatorConfig, announce: bool = True) -> int:
         else:
             sys.stderr.write(f"meca-conformance: error: cannot listen on {config.host}: {error}\n")
         return EXIT_USAGE
-    # Everything loaded so far (specs, catalog, modules) lives as long as the process. Freezing it keeps
+    # Everything loaded so far (specs, modules) lives as long as the process. Freezing it keeps
     # the collector from re-scanning it: a full collection of the ~33 000 start-up objects takes ~9 ms
     # here, more than half a monitoring period (default 15 ms, §3.1.2), and would delay a cycle.
     gc.collect()

@@ -15,7 +15,7 @@ import asyncio
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
-from conformance.emulator._robot import ON_CHANGE_CODES
+from conformance.emulator._monitoring_content import ON_CHANGE_CODES
 
 if TYPE_CHECKING:
     from conformance.emulator._robot import RobotCore, Value
@@ -61,7 +61,7 @@ class MonitoringCycle:
         self._handle = self._loop.call_soon(self._tick)
 
     def period(self) -> float:
-        return self.robot.monitoring_period()
+        return self.robot.monitoring.period()
 
     def next_deadline(self, start: float, index: int, period: float) -> float:
         """Absolute schedule: no accumulated drift (the k-th cycle is due at start + k·period)."""
@@ -72,15 +72,15 @@ class MonitoringCycle:
         robot = self.robot
         parts: list[bytes] = []
         for code in ON_CHANGE_CODES:
-            if code in robot.realtime_codes:
-                values = robot.realtime_values(code, now)
-                body = robot.realtime_body(code, now)
+            if code in robot.monitoring.realtime_codes:
+                values = robot.monitoring.realtime_values(code, now)
+                body = robot.monitoring.realtime_body(code, now)
                 if values is not None and body is not None and self._last_on_change.get(code) != values:
                     self._last_on_change[code] = values
                     parts.append(robot.format_message(code, body))
             else:
                 self._last_on_change.pop(code, None)
-        for code, body in robot.periodic_messages(now):
+        for code, body in robot.monitoring.periodic_messages(now):
             parts.append(robot.format_message(code, body))
         return b"".join(parts)
 

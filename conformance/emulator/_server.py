@@ -14,10 +14,10 @@ import ipaddress
 import logging
 from typing import cast
 
-from conformance.emulator._catalog import Catalog, load_catalog
 from conformance.emulator._config import EmulatorConfig
 from conformance.emulator._handlers import Robot
 from conformance.emulator._monitoring import MonitoringCycle
+from conformance.emulator._specs import EmulatedSpec, load_spec_set
 from conformance.emulator._state_store import StateStore
 from conformance.emulator._stimulus import StimulusHandler
 from conformance.protocol import (
@@ -31,6 +31,7 @@ from conformance.protocol import (
     MalformedCommand,
     RobotConnection,
 )
+from conformance.spec import SpecSet
 
 LOG = logging.getLogger("conformance.emulator")
 
@@ -68,7 +69,7 @@ class ControlConnection(_Connection):
 
     def __init__(self, emulator: Emulator) -> None:
         super().__init__(emulator)
-        self.codec = RobotConnection(max_frame_length=emulator.catalog_max_length(), accept_eol=True)
+        self.codec = RobotConnection(max_frame_length=emulator.max_command_length, accept_eol=True)
         self.admitted = False
 
     def connection_made(self, transport: asyncio.BaseTransport) -> None:
@@ -143,14 +144,18 @@ class Emulator:
     :meth:`monitor_opened` (what a monitoring client gets on connection), :meth:`banner`.
     """
 
-    def __init__(self, config: EmulatorConfig | None = None, catalog: Catalog | None = None) -> None:
+    def __init__(self, config: EmulatorConfig | None = None, specs: SpecSet | None = None) -> None:
         self.config = config if config is not None else EmulatorConfig()
-        self.catalog = catalog if catalog is not None else load_catalog(self.config.specs_dir)
-        if self.config.max_command_length is not None:
-            self.catalog.max_command_length = self.config.max_command_length
+        self.spec = EmulatedSpec(specs if specs is not None else load_spec_set(self.config.specs_dir))
+        #: The longest command accepted (Table 1 [3003]): the config's override, else protocol.yaml's.
+        self.max_command_length = (
+            self.config.max_command_length
+            if self.config.max_command_length is not None
+            else self.spec.max_command_length()
+        )
         self.store = StateStore(self.config.state_dir)
         robot_class = self.config.robot_class or Robot
-        self.robot: Robot = robot_class(self.config, self.catalog, self.store, link=self)
+        self.robot: Robot = robot_class(self.config, self.spec, self.store, link=self)
         self.control: ControlConnection | None = None
         self.monitors: set[MonitorConnection] = set()
         self.stimulus_clients: set[StimulusConnection] = set()
@@ -164,9 +169,6 @@ class Emulator:
         self.control_port = 0
         self.monitor_port = 0
         self.stimulus_port: int | None = None
-
-    def catalog_max_length(self) -> int:
-        return self.catalog.max_command_length
 
     # -- lifecycle -----------------------------------------------------------------------------------
     async def start(self) -> None:
@@ -199,10 +201,8 @@ class Emulator:
     async def stop(self) -> None:
         """Close every connection and server; cancel the timers."""
         await self.monitoring.stop()
-        self.robot.cancel_watchdog()
-        if self.robot.motion.timer is not None:
-            self.robot.motion.timer.cancel()
-            self.robot.motion.timer = None
+        self.robot.connections.cancel_watchdog()
+        self.robot.motion.cancel_timer()
         if self.robot.tcpdump is not None:
             self.robot.tcpdump.cancel()
         self.close_all()
@@ -245,41 +245,42 @@ class Emulator:
     def send_cycle(self, data: bytes) -> None:
         """One monitoring cycle to every monitoring client, and to control with SetCtrlPortMonitoring(1)."""
         self.send_monitors(data)
-        if self.robot.ctrl_port_monitoring:
+        if self.robot.connections.ctrl_port_monitoring:
             self.send_control(data)
 
     # -- connections ---------------------------------------------------------------------------------
     def banner(self) -> bytes:
         """[3000][Connected to MCS500 R1 vX.Y.Z] (Table 2/3; vendor client's connect regex)."""
-        return self.robot.format_message(3000, self.robot.banner_text())
+        return self.robot.format_message(3000, self.robot.connections.banner_text())
 
     def admit_control_connection(self, connection: ControlConnection) -> bool:
         """§3.1.1: "Only one control connection is allowed at a time"; none during a firmware upgrade."""
-        return self.control is None and not self.robot.firmware_upgrading
+        return self.control is None and not self.robot.connections.firmware_upgrading
 
     def refuse_control_connection(self, connection: ControlConnection) -> None:
         """Table 1 [3001]: "The robot disconnects from the user immediately after sending this message";
         [3002] "A firmware upgrade is in progress (connection refused)" while one is."""
-        code = 3002 if self.robot.firmware_upgrading else 3001
+        code = 3002 if self.robot.connections.firmware_upgrading else 3001
         connection.write(self.robot.format_message(code, self.robot.text_for(code)))
         connection.close()
 
     def control_opened(self, connection: ControlConnection) -> None:
         self.control = connection
         connection.write(self.banner())
-        self.robot.control_connection_opened()
+        self.robot.connections.control_connection_opened()
 
     def control_closed(self, connection: ControlConnection) -> None:
         if self.control is connection:
             self.control = None
-            self.robot.control_connection_closed()
+            self.robot.connections.control_connection_closed()
 
     def monitor_opened(self, connection: MonitorConnection) -> None:
         """Banner, then the robot's state (chg messages, §3.1.2 "reports the robot's initial state")."""
         self.monitors.add(connection)
         parts = [self.banner()]
         parts.extend(
-            self.robot.format_message(code, body) for code, body in self.robot.connection_state_messages()
+            self.robot.format_message(code, body)
+            for code, body in self.robot.monitoring.connection_state_messages()
         )
         connection.write(b"".join(parts))
 

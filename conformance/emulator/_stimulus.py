@@ -13,29 +13,29 @@ if TYPE_CHECKING:
     from conformance.emulator._handlers import Robot
 
 OPERATION_MODES = {"locked": 0, "automatic": 1, "manual": 2}
-#: Stimuli with a 1 (press, assert) or 0 (release, clear) argument, and the robot method each calls
-#: (looked up on the robot, so a mutant's override is the one called).
+#: Stimuli with a 1 (press, assert) or 0 (release, clear) argument, and the part and method each calls
+#: (looked up on the robot's part, so a mutant's override is the one called).
 SWITCHES = {
-    "estop": "stimulus_estop",
-    "pstop1": "stimulus_pstop1",
-    "pstop2": "stimulus_pstop2",
-    "enabling-device": "stimulus_enabling_device",
-    "minor-error": "stimulus_minor_error",
-    "torque-limit": "stimulus_torque_limit",
-    "drive-overload": "stimulus_drive_overload",
-    "firmware-upgrade": "stimulus_firmware_upgrade",
-    "mastering-lost": "stimulus_mastering_lost",
-    "tool-firmware-outdated": "stimulus_tool_firmware_outdated",
+    "estop": ("safety", "stimulus_estop"),
+    "pstop1": ("safety", "stimulus_pstop1"),
+    "pstop2": ("safety", "stimulus_pstop2"),
+    "enabling-device": ("safety", "stimulus_enabling_device"),
+    "minor-error": ("safety", "stimulus_minor_error"),
+    "torque-limit": ("safety", "stimulus_torque_limit"),
+    "drive-overload": ("safety", "stimulus_drive_overload"),
+    "firmware-upgrade": ("connections", "stimulus_firmware_upgrade"),
+    "mastering-lost": ("safety", "stimulus_mastering_lost"),
+    "tool-firmware-outdated": ("safety", "stimulus_tool_firmware_outdated"),
 }
-#: Stimuli without an argument, and the robot method each calls.
-ACTIONS = {
-    "reset": "stimulus_reset",
-    "voltage-fluctuation": "stimulus_voltage_fluctuation",
-    "reboot": "reboot",
-    "redundancy-fault": "stimulus_redundancy_fault",
-    "standstill-fault": "stimulus_standstill_fault",
-    "drop-connection": "stimulus_drop_connection",
-    "hard-deceleration": "stimulus_hard_deceleration",
+#: Stimuli without an argument, and the part (None: the robot itself) and method each calls.
+ACTIONS: dict[str, tuple[str | None, str]] = {
+    "reset": ("safety", "stimulus_reset"),
+    "voltage-fluctuation": ("safety", "stimulus_voltage_fluctuation"),
+    "reboot": (None, "reboot"),
+    "redundancy-fault": ("safety", "stimulus_redundancy_fault"),
+    "standstill-fault": ("safety", "stimulus_standstill_fault"),
+    "drop-connection": ("connections", "stimulus_drop_connection"),
+    "hard-deceleration": ("safety", "stimulus_hard_deceleration"),
 }
 #: Table 1 faults the stimulus port can raise (docs/contracts.md "fault CODE").
 FAULT_CODES = frozenset(
@@ -50,7 +50,7 @@ class EmulatorControl(Protocol):
 
 
 class StimulusHandler:
-    """Parses one stimulus line and calls the robot's ``stimulus_*`` method."""
+    """Parses one stimulus line and calls the ``stimulus_*`` method of the robot's part it concerns."""
 
     def __init__(self, robot: Robot, emulator: EmulatorControl) -> None:
         self.robot = robot
@@ -69,20 +69,22 @@ class StimulusHandler:
     def dispatch(self, name: str, args: list[str]) -> str:
         robot = self.robot
         if name in SWITCHES:
-            getattr(robot, SWITCHES[name])(_switch(name, args))
+            part, method = SWITCHES[name]
+            getattr(getattr(robot, part), method)(_switch(name, args))
         elif name in ACTIONS:
             _no_args(name, args)
             if name == "drop-connection" and not robot.link.control_connected:
                 raise ValueError("no control connection")
-            getattr(robot, ACTIONS[name])()
+            owner, method = ACTIONS[name]
+            getattr(robot if owner is None else getattr(robot, owner), method)()
         elif name == "operation-mode":
             if len(args) != 1 or args[0].lower() not in OPERATION_MODES:
                 raise ValueError("operation-mode needs locked, automatic or manual")
-            robot.stimulus_operation_mode(OPERATION_MODES[args[0].lower()])
+            robot.safety.stimulus_operation_mode(OPERATION_MODES[args[0].lower()])
         elif name == "fault":
             if len(args) != 1 or not args[0].isdigit() or int(args[0]) not in FAULT_CODES:
                 raise ValueError(f"fault needs one of {', '.join(str(c) for c in sorted(FAULT_CODES))}")
-            robot.stimulus_fault(int(args[0]))
+            robot.safety.stimulus_fault(int(args[0]))
         elif name == "status":
             return self.status_line()
         else:
@@ -92,12 +94,13 @@ class StimulusHandler:
 
     def status_line(self) -> str:
         robot = self.robot
-        stops = ",".join(f"{code}={state}" for code, state in robot.safety.items())
+        stops = ",".join(f"{code}={state}" for code, state in robot.safety.states.items())
         status = ",".join(str(v) for v in robot.status_fields())
-        mode = {v: k for k, v in OPERATION_MODES.items()}[robot.operation_mode]
+        mode = {v: k for k, v in OPERATION_MODES.items()}[robot.safety.operation_mode]
+        safety = robot.safety
         return (
-            f"ok status={status} mode={mode} enabling-device={int(robot.enabling_device_pressed)} "
-            f"torque-limit={int(robot.torque_limit_exceeded)} queue={len(robot.motion.queue)} stops={stops}"
+            f"ok status={status} mode={mode} enabling-device={int(safety.enabling_device_pressed)} "
+            f"torque-limit={int(safety.torque_limit_exceeded)} queue={len(robot.motion.queue)} stops={stops}"
         )
 
 

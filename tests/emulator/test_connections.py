@@ -81,7 +81,7 @@ def test_silent_prefix_behaves_like_the_plain_command(emulator: EmulatorThread, 
 
 
 def test_over_long_command_is_answered_with_3003(emulator: EmulatorThread, control: Wire) -> None:
-    limit = emulator.emulator.catalog.max_command_length if emulator.emulator is not None else 4096
+    limit = emulator.emulator.max_command_length if emulator.emulator is not None else 4096
     control.send("A" * (limit + 10))
     assert control.wait_for(lambda m: True).code == 3003
     assert control.request("GetFwVersion").code == 2081  # resynchronised on the next NUL

@@ -15,7 +15,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from conformance.emulator import EmulatorConfig, EmulatorThread, load_catalog
+from conformance.emulator import EmulatorConfig, EmulatorThread, load_spec_set
 
 from .conftest import Wire
 
@@ -27,7 +27,7 @@ ROBUST = settings(
     deadline=None,
     suppress_health_check=[HealthCheck.too_slow],
 )
-COMMAND_NAMES = sorted(load_catalog(None).commands)
+COMMAND_NAMES = sorted(load_spec_set(None).commands)
 ARGUMENT = st.one_of(
     st.integers(-100_000, 100_000).map(str),
     st.floats(allow_nan=True, allow_infinity=True).map(repr),

@@ -4,22 +4,30 @@ from __future__ import annotations
 
 from typing import Any
 
-from conformance.emulator import Invocation, Robot
+from conformance.emulator import Invocation, Robot, Settings
 from conformance.emulator._robot import ActiveSegment, QueuedCommand, Value
+
+
+class _SettingsKeptOnDeactivation(Settings):
+    def reset_deactivation_settings(self) -> None:
+        return
 
 
 class SettingsKeptOnDeactivation(Robot):
     """DeactivateRobot keeps the motion settings (§3.1.5: they are re-initialised at deactivation)."""
 
-    def reset_deactivation_settings(self) -> None:
-        return
+    settings_class = _SettingsKeptOnDeactivation
+
+
+class _PersistentLostOnReboot(Settings):
+    def stored_or_default(self, name: str) -> tuple[Value, ...]:
+        return self.default_of(name)
 
 
 class PersistentLostOnReboot(Robot):
     """A reboot loads the factory value of persistent parameters (§3.1.5: they persist on the SD drive)."""
 
-    def stored_or_default(self, name: str) -> tuple[Value, ...]:
-        return self.default_of(name)
+    settings_class = _PersistentLostOnReboot
 
 
 class UnreachablePoseIgnored(Robot):
@@ -37,7 +45,7 @@ class RecoveryModeReplyMissing(Robot):
 
     def cmd_SetRecoveryMode(self, inv: Invocation) -> None:
         enabled = self._flag(inv)
-        self.store_setting("SetRecoveryMode", (enabled,))
+        self.settings.store_values("SetRecoveryMode", (enabled,))
         if not enabled:
             self.emit_state(2050, self.text_for(2050))
 

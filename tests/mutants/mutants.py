@@ -16,12 +16,14 @@ from conformance.emulator import (
     Emulator,
     Invocation,
     MonitoringCycle,
+    MotionQueue,
     Robot,
+    Safety,
 )
-from conformance.emulator._catalog import CommandRule
 from conformance.emulator._robot import Value
 from conformance.emulator._server import ControlConnection
 from conformance.protocol import Command
+from conformance.spec import CommandSpec
 from mutants.behaviour_mutants import BEHAVIOUR_MUTANTS
 from mutants.safety_mutants import SAFETY_MUTANTS, STIMULUS_MUTANTS
 
@@ -55,9 +57,9 @@ class TenDecimalFloats(Robot):
 class OutOfRangeGets1001(Robot):
     """Out-of-range and wrong-arity arguments answered [1001] instead of [1003] (Table 1)."""
 
-    def validate_arguments(self, rule: CommandRule | None, args: tuple[str, ...]) -> tuple[Value, ...]:
+    def validate_arguments(self, spec: CommandSpec | None, args: tuple[str, ...]) -> tuple[Value, ...]:
         try:
-            return super().validate_arguments(rule, args)
+            return super().validate_arguments(spec, args)
         except CommandRefused as refused:
             if refused.code == 1003:
                 raise CommandRefused(1001) from None
@@ -85,11 +87,11 @@ class CumulativeRealTimeMonitoring(Robot):
     """SetRealTimeMonitoring adds to the enabled set instead of replacing it (RC p. 209)."""
 
     def cmd_SetRealTimeMonitoring(self, inv: Invocation) -> None:
-        previous = tuple(self.realtime_codes)
+        previous = tuple(self.monitoring.realtime_codes)
         super().cmd_SetRealTimeMonitoring(inv)
-        merged = tuple(sorted(set(previous) | set(self.realtime_codes)))
-        if merged != tuple(self.realtime_codes):
-            self.realtime_codes = merged
+        merged = tuple(sorted(set(previous) | set(self.monitoring.realtime_codes)))
+        if merged != tuple(self.monitoring.realtime_codes):
+            self.monitoring.realtime_codes = merged
 
 
 class ControlCopyIgnored(Robot):
@@ -97,49 +99,65 @@ class ControlCopyIgnored(Robot):
 
     def cmd_SetCtrlPortMonitoring(self, inv: Invocation) -> None:
         super().cmd_SetCtrlPortMonitoring(inv)
-        self.ctrl_port_monitoring = False
+        self.connections.ctrl_port_monitoring = False
 
 
 class ControlCopyKeptAfterOff(Robot):
     """SetCtrlPortMonitoring(0) answered "disabled" but the stream is still copied to control (§3.1.2)."""
 
     def cmd_SetCtrlPortMonitoring(self, inv: Invocation) -> None:
-        was_on = self.ctrl_port_monitoring
+        was_on = self.connections.ctrl_port_monitoring
         super().cmd_SetCtrlPortMonitoring(inv)
-        self.ctrl_port_monitoring = self.ctrl_port_monitoring or was_on
+        self.connections.ctrl_port_monitoring = self.connections.ctrl_port_monitoring or was_on
 
 
 # ------------------------------------------------------------------------------------------ error mode
+class _NoErrorModeOnJointLimitSafety(Safety):
+    def enter_error_mode(self, code: int, text: str, *, resettable: bool = True) -> None:
+        if code == 1007:
+            self.robot.reply(code, text)
+            return
+        super().enter_error_mode(code, text, resettable=resettable)
+
+
 class NoErrorModeOnJointLimit(Robot):
     """A move beyond the joint limits gets [1007] but the robot does not enter error mode (§3.3.1)."""
 
-    def enter_error_mode(self, code: int, text: str, *, resettable: bool = True) -> None:
-        if code == 1007:
-            self.reply(code, text)
-            return
-        super().enter_error_mode(code, text, resettable=resettable)
+    safety_class = _NoErrorModeOnJointLimitSafety
 
 
 class MotionAcceptedInError(Robot):
     """Queued commands accepted (not refused with [1011]) while the robot is in error mode (§3.3.1)."""
 
-    def check_preconditions(self, name: str, rule: CommandRule | None, values: tuple[Value, ...]) -> None:
-        if self.error:
-            saved, self.error = self.error, False
+    def check_preconditions(self, name: str, spec: CommandSpec | None, values: tuple[Value, ...]) -> None:
+        if self.safety.error:
+            saved, self.safety.error = self.safety.error, False
             try:
-                super().check_preconditions(name, rule, values)
+                super().check_preconditions(name, spec, values)
             finally:
-                self.error = saved
+                self.safety.error = saved
             return
-        super().check_preconditions(name, rule, values)
+        super().check_preconditions(name, spec, values)
+
+
+class _FaultWithoutErrorModeSafety(Safety):
+    def stimulus_fault(self, code: int) -> None:
+        if code == 3041:
+            self.robot.reply(code, self.robot.text_for(code))
+            return
+        super().stimulus_fault(code)
 
 
 class FaultWithoutErrorMode(Robot):
     """[3041] (imminent-collision error) is sent but the robot does not enter error mode (§3.3.1; X-5)."""
 
+    safety_class = _FaultWithoutErrorModeSafety
+
+
+class _WrongCodeForFaultSafety(Safety):
     def stimulus_fault(self, code: int) -> None:
-        if code == 3041:
-            self.reply(code, self.text_for(code))
+        if code == 3043:
+            self.enter_error_mode(3044, self.robot.text_for(3044))
             return
         super().stimulus_fault(code)
 
@@ -147,11 +165,7 @@ class FaultWithoutErrorMode(Robot):
 class WrongCodeForFault(Robot):
     """An external-tool communication fault is reported as [3044] instead of [3043] (Table 1)."""
 
-    def stimulus_fault(self, code: int) -> None:
-        if code == 3043:
-            self.enter_error_mode(3044, self.text_for(3044))
-            return
-        super().stimulus_fault(code)
+    safety_class = _WrongCodeForFaultSafety
 
 
 class BlanksInFaultCode(Robot):
@@ -167,7 +181,7 @@ class ResettableFaultNotReset(Robot):
     """ResetError after the resettable maintenance-check fault [3026] is answered [1025] (§3.3.1)."""
 
     def cmd_ResetError(self, inv: Invocation) -> None:
-        if self.error and self.error_code == 3026:
+        if self.safety.error and self.safety.error_code == 3026:
             raise CommandRefused(1025)
         super().cmd_ResetError(inv)
 
@@ -176,20 +190,18 @@ class EstopWithout2004(Robot):
     """The E-Stop deactivates the robot without sending [2004] (§3.3.3)."""
 
     def reply(self, code: int, body: str | None = None, command_text: str = "") -> None:
-        if code == 2004 and self.safety.get(3070) == 1:
+        if code == 2004 and self.safety.states.get(3070) == 1:
             return
         super().reply(code, body, command_text)
 
     def emit(self, code: int, body: str, *, control: bool = True, monitoring: bool = False) -> None:
-        if code == 2004 and self.safety.get(3070) == 1:
+        if code == 2004 and self.safety.states.get(3070) == 1:
             return
         super().emit(code, body, control=control, monitoring=monitoring)
 
 
 # ------------------------------------------------------------------------------------------ checkpoints
-class DroppedCheckpoint(Robot):
-    """The second checkpoint reached is never reported with [3030] (MC › SetCheckpoint)."""
-
+class _DroppedCheckpointQueue(MotionQueue):
     reached = 0
 
     def checkpoint_reached(self, number: int) -> None:
@@ -200,11 +212,21 @@ class DroppedCheckpoint(Robot):
         super().checkpoint_reached(number)
 
 
+class DroppedCheckpoint(Robot):
+    """The second checkpoint reached is never reported with [3030] (MC › SetCheckpoint)."""
+
+    motion_class = _DroppedCheckpointQueue
+
+
+class _No3040OnClearMotionQueue(MotionQueue):
+    def checkpoint_discarded(self, number: int) -> None:
+        self.last_discarded_checkpoint = number
+
+
 class No3040OnClearMotion(Robot):
     """Pending checkpoints are dropped silently by ClearMotion: no [3040] (RC › ClearMotion)."""
 
-    def checkpoint_discarded(self, number: int) -> None:
-        self.last_discarded_checkpoint = number
+    motion_class = _No3040OnClearMotionQueue
 
 
 # ------------------------------------------------------------------------------------------ monitoring
@@ -276,7 +298,7 @@ class BannerMissing(Emulator):
 
     def control_opened(self, connection: ControlConnection) -> None:
         self.control = connection
-        self.robot.control_connection_opened()
+        self.robot.connections.control_connection_opened()
 
 
 @dataclass(frozen=True)
@@ -297,7 +319,7 @@ class Mutant:
 
 
 def _reset_dropped_checkpoint() -> None:
-    DroppedCheckpoint.reached = 0
+    _DroppedCheckpointQueue.reached = 0
 
 
 MUTANTS: tuple[Mutant, ...] = (

@@ -4,18 +4,37 @@ from __future__ import annotations
 
 from typing import Any
 
-from conformance.emulator import Emulator, Invocation, Robot
-from conformance.emulator._robot import QueuedCommand
+from conformance.emulator import (
+    Connections,
+    Emulator,
+    Invocation,
+    MonitoringContent,
+    QueuedCommand,
+    Robot,
+    Safety,
+)
 from conformance.emulator._server import ControlConnection
+
+
+class _MinorErrorResetSilentSafety(Safety):
+    def set_safety_state(self, code: int, value: int, *, repeat: bool = False) -> None:
+        if code == 3087 and value == 0:
+            self.states[code] = 0
+            return
+        super().set_safety_state(code, value, repeat=repeat)
 
 
 class MinorErrorResetSilent(Robot):
     """The minor error is reset without the [3087][0] message (§3.3.11: 'following a reset, the message
     [3087][0] is sent')."""
 
+    safety_class = _MinorErrorResetSilentSafety
+
+
+class _EnablingDeviceSilentSafety(Safety):
     def set_safety_state(self, code: int, value: int, *, repeat: bool = False) -> None:
-        if code == 3087 and value == 0:
-            self.safety[code] = 0
+        if code == 3081 and value in (1, 2):
+            self.states[code] = value
             return
         super().set_safety_state(code, value, repeat=repeat)
 
@@ -23,58 +42,44 @@ class MinorErrorResetSilent(Robot):
 class EnablingDeviceSilent(Robot):
     """In manual mode the enabling device changes state without [3081][1] / [3081][2] (§3.3.4)."""
 
-    def set_safety_state(self, code: int, value: int, *, repeat: bool = False) -> None:
-        if code == 3081 and value in (1, 2):
-            self.safety[code] = value
-            return
-        super().set_safety_state(code, value, repeat=repeat)
+    safety_class = _EnablingDeviceSilentSafety
+
+
+class _PStop2NeverClearsSafety(Safety):
+    def pstop2_clears_motion(self) -> bool:
+        return False
 
 
 class PStop2ClearKeepsQueue(Robot):
     """A P-Stop 2 configured "Clear motion" keeps the rest of the interrupted move, which runs after
     ResumeMotion, as in "Pause motion" (§3.3.2); later motion commands are still ignored."""
 
-    _as_configured = True
+    safety_class = _PStop2NeverClearsSafety
 
-    def stimulus_pstop2(self, asserted: bool) -> None:
-        self._as_configured = False
-        try:
-            super().stimulus_pstop2(asserted)
-        finally:
-            self._as_configured = True
 
-    def setting_number(self, name: str, index: int = 0) -> float:
-        if name == "SetPStop2Cfg" and not self._as_configured:
-            return 2.0
-        return super().setting_number(name, index)
+class _PStop2AlwaysClearsSafety(Safety):
+    def pstop2_clears_motion(self) -> bool:
+        return True
 
 
 class PStop2PauseClearsQueue(Robot):
     """A P-Stop 2 configured "Pause motion" deletes the rest of the interrupted move: the trajectory
     does not resume where it stopped (§3.3.2); later commands are still queued."""
 
-    _as_configured = True
+    safety_class = _PStop2AlwaysClearsSafety
 
-    def stimulus_pstop2(self, asserted: bool) -> None:
-        self._as_configured = False
-        try:
-            super().stimulus_pstop2(asserted)
-        finally:
-            self._as_configured = True
 
-    def setting_number(self, name: str, index: int = 0) -> float:
-        if name == "SetPStop2Cfg" and not self._as_configured:
-            return 3.0
-        return super().setting_number(name, index)
+class _DropWithoutStopSafety(Safety):
+    def connection_dropped_stop(self) -> None:
+        self.set_safety_state(3086, 1)
+        self.robot.publish_status()
 
 
 class DropWithoutStop(Robot):
     """A connection drop while moving raises [3086][1] but the move goes on (§3.3.6: 'it will
     immediately stop the motion')."""
 
-    def connection_dropped_stop(self) -> None:
-        self.set_safety_state(3086, 1)
-        self.publish_status()
+    safety_class = _DropWithoutStopSafety
 
 
 #: How late the broken watchdog closes the connection: beyond the suite's wait for the close (quick
@@ -82,40 +87,45 @@ class DropWithoutStop(Robot):
 LATE_CLOSE_S = 2.5
 
 
+class _WatchdogKeepsConnection(Connections):
+    def watchdog_expired(self) -> None:
+        self._watchdog = None
+        self.watchdog_timeout = 0.0
+        self.robot.safety.connection_dropped_stop()
+        self.robot.loop.call_later(LATE_CLOSE_S, self.link.close_control)
+
+
 class WatchdogKeepsConnection(Robot):
     """The connection watchdog expires with [3086][1] but the control connection stays open for
     seconds (§3.3.6: 'the robot will drop the TCP connection')."""
 
-    def watchdog_expired(self) -> None:
-        self._watchdog = None
-        self.watchdog_timeout = 0.0
-        self.connection_dropped_stop()
-        self.loop.call_later(LATE_CLOSE_S, self.link.close_control)
+    connections_class = _WatchdogKeepsConnection
+
+
+class _RebootWithout3083Monitoring(MonitoringContent):
+    def connection_state_messages(self) -> list[tuple[int, str]]:
+        return [(code, body) for code, body in super().connection_state_messages() if code != 3083]
 
 
 class RebootWithout3083(Robot):
     """After a reboot the [3083][2] is never sent, only readable through GetSafetyStopStatus (§3.3.8)."""
 
-    def connection_state_messages(self) -> list[tuple[int, str]]:
-        return [(code, body) for code, body in super().connection_state_messages() if code != 3083]
+    monitoring_class = _RebootWithout3083Monitoring
+
+
+class _SettingsKeptOnEstopSafety(Safety):
+    def power_off_stop(self, code: int) -> None:
+        settings = self.robot.settings
+        received, in_force = dict(settings.received), dict(settings.in_force)
+        super().power_off_stop(code)
+        settings.received, settings.in_force = received, in_force
 
 
 class SettingsKeptOnEstop(Robot):
     """An E-Stop deactivates the robot but keeps the motion settings; DeactivateRobot still resets them
     (§3.1.5: also initialised 'every time the robot is deactivated (e.g., after an emergency stop)')."""
 
-    _stopping = False
-
-    def power_off_stop(self, code: int) -> None:
-        self._stopping = True
-        try:
-            super().power_off_stop(code)
-        finally:
-            self._stopping = False
-
-    def reset_deactivation_settings(self) -> None:
-        if not self._stopping:
-            super().reset_deactivation_settings()
+    safety_class = _SettingsKeptOnEstopSafety
 
 
 class ResetErrorResumes(Robot):
@@ -123,10 +133,10 @@ class ResetErrorResumes(Robot):
     after ResumeMotion, so pm stays 1 after the reset; ERRATA-R-5)."""
 
     def cmd_ResetError(self, inv: Invocation) -> None:
-        was_in_error = self.error
+        was_in_error = self.safety.error
         super().cmd_ResetError(inv)
-        if was_in_error and not self.error:
-            self.paused = False
+        if was_in_error and not self.safety.error:
+            self.motion.paused = False
 
 
 class RefusedCheckpointNotDiscarded(Robot):
@@ -202,17 +212,21 @@ SAFETY_MUTANTS: tuple[tuple[str, dict[str, Any], tuple[str, ...], frozenset[str]
 
 
 # ---------------------------------------------------------------- stimulus-only messages (coverage)
-class ActivatesUnderEstop(Robot):
-    """ActivateRobot succeeds while the E-Stop is pressed (§3.3.3: clear it and press Reset first;
-    RC › ActivateRobot: [1013])."""
-
+class _ActivatesUnderEstopSafety(Safety):
     def activation_blocked(self) -> bool:
-        if self.safety[3070] != 0:
+        if self.states[3070] != 0:
             return False
         return super().activation_blocked()
 
     def power_removed(self) -> bool:
         return False
+
+
+class ActivatesUnderEstop(Robot):
+    """ActivateRobot succeeds while the E-Stop is pressed (§3.3.3: clear it and press Reset first;
+    RC › ActivateRobot: [1013])."""
+
+    safety_class = _ActivatesUnderEstopSafety
 
 
 class OverloadOnControlOnly(Robot):
@@ -246,34 +260,46 @@ class ProgramWithoutLimit(Robot):
     def queue_command(self, invocation: Invocation) -> None:
         if self.saving_program is not None:
             program = self.saved_programs.get(str(self.saving_program), [])
-            if len(program) >= self.catalog.program_capacity:
+            if len(program) >= self.spec.program_capacity():
                 program.append(QueuedCommand(invocation.name, invocation.values, invocation.text))
                 return
         super().queue_command(invocation)
 
 
+class _MasteringLostIgnoredSafety(Safety):
+    def stimulus_mastering_lost(self, lost: bool) -> None:
+        return
+
+
 class MasteringLostIgnored(Robot):
     """Motion commands are accepted while mastering is lost (Table 1: [1024])."""
 
-    def stimulus_mastering_lost(self, lost: bool) -> None:
+    safety_class = _MasteringLostIgnoredSafety
+
+
+class _ActivatesWithOutdatedToolSafety(Safety):
+    def stimulus_tool_firmware_outdated(self, outdated: bool) -> None:
         return
 
 
 class ActivatesWithOutdatedTool(Robot):
     """ActivateRobot succeeds while the external tool's firmware must be updated (Table 1: [3039])."""
 
-    def stimulus_tool_firmware_outdated(self, outdated: bool) -> None:
-        return
+    safety_class = _ActivatesWithOutdatedToolSafety
+
+
+class _DamagedProgramRunsSafety(Safety):
+    def stimulus_fault(self, code: int) -> None:
+        if code == 3014:
+            self.robot.reply(code, self.robot.text_for(code))
+            return
+        super().stimulus_fault(code)
 
 
 class DamagedProgramRuns(Robot):
     """A saved program reported damaged ([3014]) still starts (Table 1: [3020] invalid)."""
 
-    def stimulus_fault(self, code: int) -> None:
-        if code == 3014:
-            self.reply(code, self.text_for(code))
-            return
-        super().stimulus_fault(code)
+    safety_class = _DamagedProgramRunsSafety
 
 
 STIMULUS_MUTANTS: tuple[tuple[str, dict[str, Any], tuple[str, ...], frozenset[str]], ...] = (
