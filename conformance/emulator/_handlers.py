@@ -340,7 +340,7 @@ class Robot(RobotCore):
 
     def cmd_GetRtc(self, inv: Invocation) -> None:
         """RT › GetRtc (p. 286): [2140][epoch seconds]."""
-        offset = getattr(self, "rtc_offset", 0.0)
+        offset = self.rtc_offset
         self.reply(self.reply_code(inv, 2140), str(int(time.time() + offset)))
 
     def cmd_ConnectionWatchdog(self, inv: Invocation) -> None:
@@ -610,7 +610,7 @@ class Robot(RobotCore):
 
     def cmd_GetRtVacuumState(self, inv: Invocation) -> None:
         """OA › GetRtVacuumState (p. 317): [2342][t,v,h,p]."""
-        vacuum = int(bool(getattr(self, "vacuum_on", False)))
+        vacuum = int(self.vacuum_on)
         self.reply(self.reply_code(inv, 2342), f"{self.timestamp_us()},{vacuum},0,0")
 
     def cmd_VacuumGrip_Immediate(self, inv: Invocation) -> None:
