@@ -8,7 +8,7 @@ monitoring port streams, §3.1.2) and :class:`~conformance.emulator._connections
 control-port copy, the watchdog, the banner). :class:`RobotCore` owns them, dispatches a command
 (§3.1.3: arguments, preconditions, handler) and sends every message (§3.2). The command handlers live in
 :mod:`conformance.emulator._handlers` (class :class:`~conformance.emulator.Robot`); a plain getter or
-setter needs none: :meth:`RobotCore.plain_command` answers it from its commands.yaml entry.
+setter needs none: :meth:`Robot.plain_command` answers it from its commands.yaml entry.
 
 Nothing here touches a socket: messages go out through the server's link, and time comes from
 :meth:`RobotCore.now` (the event loop's monotonic clock), so motion runs in simulated real time.
