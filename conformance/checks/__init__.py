@@ -5,7 +5,7 @@ offline with the same verdicts (architecture.md). ``registered_checks()`` lists 
 property each verifies; ``select_checks`` picks some by name or glob.
 """
 
-from conformance.checks._findings import Deviation, Finding, Note, merge_findings
+from conformance.checks._findings import Deviation, Finding, Note, locate, merge_findings
 from conformance.checks._messages import (
     message_framing,
     message_grammar,
@@ -33,7 +33,16 @@ from conformance.checks._observed import (
     observe_stream,
     port_name,
 )
-from conformance.checks._registry import Check, check, check_enabled, registered_checks, select_checks
+from conformance.checks._registry import (
+    Check,
+    UnknownCheck,
+    check,
+    check_enabled,
+    check_names,
+    check_selection,
+    registered_checks,
+    select_checks,
+)
 from conformance.checks._replies import (
     alternate_codes,
     banner_received,
@@ -80,10 +89,13 @@ __all__ = [
     "Observed",
     "ObservedMessage",
     "Rule",
+    "UnknownCheck",
     "alternate_codes",
     "banner_received",
     "check",
     "check_enabled",
+    "check_names",
+    "check_selection",
     "checkpoint_reported",
     "cycle_timestamps",
     "enabled_set_reported",
@@ -96,6 +108,7 @@ __all__ = [
     "generic_codes",
     "invalid_argument_rejected",
     "is_for_mcs500",
+    "locate",
     "merge_findings",
     "message_framing",
     "message_grammar",

@@ -85,7 +85,7 @@ def _show(data: bytes) -> str:
     return repr(data.decode("ascii", errors="backslashreplace"))[1:-1][:120]
 
 
-@check
+@check(judges=("PROTO-TERMINATOR-*",), enforces=("protocol.framing@client",))
 def client_command_terminated(frame: ClientFrame, sections: Mapping[str, str]) -> list[Finding]:
     """Every command the client sends ends with NUL or an end-line (LF; CR LF is left open).
 
@@ -97,20 +97,20 @@ def client_command_terminated(frame: ClientFrame, sections: Mapping[str, str]) -
     if frame.terminator == CRLF:
         return [
             Note(
-                "PROTO-TERMINATOR-CRLF",
-                sections.get("PROTO-TERMINATOR-CRLF", "3.1.3"),
-                _show(frame.data) + "\\r\\n",
-                "the client ended a command with CR LF (the manual names NUL and the end-line)",
+                requirement="PROTO-TERMINATOR-CRLF",
+                section=sections.get("PROTO-TERMINATOR-CRLF", "3.1.3"),
+                observed=_show(frame.data) + "\\r\\n",
+                message="the client ended a command with CR LF (the manual names NUL and the end-line)",
             )
         ]
     what = "CR only" if frame.terminator == CR else "no terminator before the connection ended"
     return [
         Deviation(
-            "PROTO-TERMINATOR-NUL",
-            sections.get("PROTO-TERMINATOR-NUL", "3.1.3"),
-            "the command terminated by NUL or an end-line (LF)",
-            _show(frame.data) + ("\\r" if frame.terminator == CR else ""),
-            f"the client sent a command with {what}",
+            requirement="PROTO-TERMINATOR-NUL",
+            section=sections.get("PROTO-TERMINATOR-NUL", "3.1.3"),
+            expected="the command terminated by NUL or an end-line (LF)",
+            observed=_show(frame.data) + ("\\r" if frame.terminator == CR else ""),
+            message=f"the client sent a command with {what}",
         )
     ]
 
@@ -164,7 +164,10 @@ def _argument_problem(spec: CommandSpec, index: int, text: str, robot: RobotProf
     return None
 
 
-@check
+@check(
+    judges=("PROTO-COMMAND-SYNTAX", "PROTO-UNKNOWN-COMMAND", "PROTO-ARGUMENT-ERROR", "CMD-*"),
+    enforces=("commands.args@client", "robots.joints@arguments", "robots.settings@arguments"),
+)
 def client_command_conforms(
     frame: ClientFrame,
     commands: Mapping[str, CommandSpec],
@@ -186,11 +189,11 @@ def client_command_conforms(
     if command is None or parsed.issues:
         return [
             Deviation(
-                "PROTO-COMMAND-SYNTAX",
-                sections.get("PROTO-COMMAND-SYNTAX", "3.1.3"),
-                "Name or Name(a,b,…)",
-                _show(frame.data),
-                "the client sent a malformed command: " + "; ".join(i.detail for i in parsed.issues),
+                requirement="PROTO-COMMAND-SYNTAX",
+                section=sections.get("PROTO-COMMAND-SYNTAX", "3.1.3"),
+                expected="Name or Name(a,b,…)",
+                observed=_show(frame.data),
+                message="the client sent a malformed command: " + "; ".join(i.detail for i in parsed.issues),
             )
         ]
     spec = commands.get(command.name)
@@ -201,29 +204,29 @@ def client_command_conforms(
         if spec is None:
             return [
                 Deviation(
-                    "PROTO-UNKNOWN-COMMAND",
-                    sections.get("PROTO-UNKNOWN-COMMAND", "3.1.3"),
-                    "a documented command name",
-                    _show(frame.data),
-                    f"the client sent {command.name}, which no command page documents",
+                    requirement="PROTO-UNKNOWN-COMMAND",
+                    section=sections.get("PROTO-UNKNOWN-COMMAND", "3.1.3"),
+                    expected="a documented command name",
+                    observed=_show(frame.data),
+                    message=f"the client sent {command.name}, which no command page documents",
                 )
             ]
         findings.append(
             Note(
-                "PROTO-COMMAND-CASE",
-                sections.get("PROTO-COMMAND-CASE", "3.1.3"),
-                command.name,
-                f"the client spelt {spec.name} as {command.name}",
+                requirement="PROTO-COMMAND-CASE",
+                section=sections.get("PROTO-COMMAND-CASE", "3.1.3"),
+                observed=command.name,
+                message=f"the client spelt {spec.name} as {command.name}",
             )
         )
     if spec.robots and model not in spec.robots:
         findings.append(
             Deviation(
-                spec.id,
-                spec.section,
-                f"a command of the {model} (this one is for {', '.join(spec.robots)})",
-                _show(frame.data),
-                f"the client sent {spec.name}, which is not a command of the {model}",
+                requirement=spec.id,
+                section=spec.section,
+                expected=f"a command of the {model} (this one is for {', '.join(spec.robots)})",
+                observed=_show(frame.data),
+                message=f"the client sent {spec.name}, which is not a command of the {model}",
             )
         )
         return findings
@@ -232,11 +235,11 @@ def client_command_conforms(
         expected = len(spec.args)
         findings.append(
             Deviation(
-                spec.id,
-                spec.section,
-                f"{spec.name} with {expected} argument{'s' if expected != 1 else ''}",
-                _show(frame.data),
-                f"the client sent {spec.name} with {len(args)} arguments",
+                requirement=spec.id,
+                section=spec.section,
+                expected=f"{spec.name} with {expected} argument{'s' if expected != 1 else ''}",
+                observed=_show(frame.data),
+                message=f"the client sent {spec.name} with {len(args)} arguments",
             )
         )
         return findings
@@ -247,11 +250,11 @@ def client_command_conforms(
         if problem is not None:
             findings.append(
                 Deviation(
-                    spec.id,
-                    spec.section,
-                    "every argument in its documented range",
-                    _show(frame.data),
-                    f"the client sent {spec.name} with {problem}",
+                    requirement=spec.id,
+                    section=spec.section,
+                    expected="every argument in its documented range",
+                    observed=_show(frame.data),
+                    message=f"the client sent {spec.name} with {problem}",
                 )
             )
     return findings
@@ -315,7 +318,16 @@ def timeline_of(
     return items
 
 
-@check
+@check(
+    judges=(
+        "PROTO-CONTROL-SINGLE",
+        "PROTO-CONTROL-SECOND-REFUSED",
+        "PROTO-ERROR-MODE-*",
+        "CODE-1005",
+        "CMD-*",
+    ),
+    enforces=("commands.requires@client",),
+)
 def client_session_conforms(
     timeline: Sequence[TimelineItem],
     commands: Mapping[str, CommandSpec],
@@ -348,11 +360,11 @@ def client_session_conforms(
 
     def before_activation(item: TimelineItem, spec: CommandSpec, how: str) -> Deviation:
         return Deviation(
-            spec.id,
-            spec.section,
-            f"{spec.name} only after ActivateRobot (it needs the robot activated)",
-            item.text.strip()[:120],
-            f"the client sent {spec.name} before the robot was activated ({how})",
+            requirement=spec.id,
+            section=spec.section,
+            expected=f"{spec.name} only after ActivateRobot (it needs the robot activated)",
+            observed=item.text.strip()[:120],
+            message=f"the client sent {spec.name} before the robot was activated ({how})",
         )
 
     for item in timeline:
@@ -367,11 +379,12 @@ def client_session_conforms(
             if item.connection not in open_control and open_control:
                 findings.append(
                     Deviation(
-                        "PROTO-CONTROL-SINGLE",
-                        sections.get("PROTO-CONTROL-SINGLE", "3.1.1"),
-                        "one control connection at a time",
-                        f"connection {item.connection} opened while connection {min(open_control)} was open",
-                        "the client opened a second control connection",
+                        requirement="PROTO-CONTROL-SINGLE",
+                        section=sections.get("PROTO-CONTROL-SINGLE", "3.1.1"),
+                        expected="one control connection at a time",
+                        observed=f"connection {item.connection} opened while connection "
+                        f"{min(open_control)} was open",
+                        message="the client opened a second control connection",
                     )
                 )
             open_control.add(item.connection)
@@ -416,11 +429,11 @@ def client_session_conforms(
                 reported_refused.add(item.connection)
                 findings.append(
                     Deviation(
-                        "PROTO-CONTROL-SECOND-REFUSED",
-                        sections.get("PROTO-CONTROL-SECOND-REFUSED", "3.1.1"),
-                        "no command on a connection the robot refused with [3001]",
-                        item.text.strip()[:120],
-                        f"the client went on sending ({command.name}) after [3001] on connection "
+                        requirement="PROTO-CONTROL-SECOND-REFUSED",
+                        section=sections.get("PROTO-CONTROL-SECOND-REFUSED", "3.1.1"),
+                        expected="no command on a connection the robot refused with [3001]",
+                        observed=item.text.strip()[:120],
+                        message=f"the client went on sending ({command.name}) after [3001] on connection "
                         f"{item.connection}",
                     )
                 )
@@ -443,11 +456,12 @@ def client_session_conforms(
             error_reported = True
             findings.append(
                 Deviation(
-                    "PROTO-ERROR-MODE-RESET",
-                    sections.get("PROTO-ERROR-MODE-RESET", "3.3.1"),
-                    "ResetError before any other command once the robot is in error mode",
-                    item.text.strip()[:120],
-                    f"the client sent {spec.name} while the robot was in error mode, before ResetError",
+                    requirement="PROTO-ERROR-MODE-RESET",
+                    section=sections.get("PROTO-ERROR-MODE-RESET", "3.3.1"),
+                    expected="ResetError before any other command once the robot is in error mode",
+                    observed=item.text.strip()[:120],
+                    message=f"the client sent {spec.name} while the robot was in error mode, before "
+                    f"ResetError",
                 )
             )
     return findings

@@ -1,43 +1,70 @@
-"""What a check finds: a deviation from the manual, or a note where the manual leaves behaviour open."""
+"""What a check finds: a deviation from the manual, or a note where the manual leaves behaviour open.
+
+Findings are built with keywords only (a positional ``Deviation("X", "3.2", …)`` is a TypeError), and
+nobody passes their ``section`` by hand: it is looked up from the requirement id when the finding is
+reported (:func:`locate`, called by ``soften_open``, the Driver and the case context), so a finding
+always cites the section its requirement has in ``specs/``.
+"""
 
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
-from typing import TypeVar
+from typing import Protocol, TypeVar
 
 from conformance.transcript import TranscriptEntry
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Deviation:
     """The endpoint broke a documented rule (the requirement ``requirement`` of ``specs/``)."""
 
     requirement: str
-    section: str
     expected: str
     observed: str
     message: str
+    section: str = ""  # filled from the requirement when reported (locate), never by hand
     transcript: tuple[TranscriptEntry, ...] = ()
     count: int = 1  # findings of the same rule on the same message kind merged into this one
     last_observed: str = ""  # the observation of the last of them, when count > 1
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Note:
     """Informational: what was observed where the sources leave the behaviour open; never a deviation."""
 
     requirement: str
-    section: str
     observed: str
     message: str
+    section: str = ""  # filled from the requirement when reported (locate), never by hand
     count: int = 1
     last_observed: str = ""
 
 
 Finding = Deviation | Note
 _F = TypeVar("_F", Deviation, Note)
+_Located = TypeVar("_Located", bound=Deviation | Note)
+
+
+class SectionSource(Protocol):
+    """What :func:`locate` needs of a ``conformance.spec.Requirement``."""
+
+    @property
+    def section(self) -> str: ...
+
+
+def locate(finding: _Located, requirements: Mapping[str, SectionSource]) -> _Located:
+    """``finding`` with the section its requirement has in the specs (``CMD-X/suffix`` looks up
+    ``CMD-X``); a requirement the specs do not list keeps the section it has."""
+    requirement = requirements.get(finding.requirement) or requirements.get(
+        finding.requirement.split("/", 1)[0]
+    )
+    section = getattr(requirement, "section", None)  # fakes in tests may describe a requirement only
+    if not isinstance(section, str) or section == finding.section:
+        return finding
+    return replace(finding, section=section)
+
 
 _CODE = re.compile(r"\[(\d{4})\]")
 _NUMBER = re.compile(r"-?\d+(?:\.\d+)?")

@@ -42,7 +42,7 @@ _BLANK_RULES = frozenset({IssueRule.BLANK_BETWEEN_BRACKETS, IssueRule.BLANK_IN_P
 _END_LINE = re.compile(rb"\](\r\n|\n|\r)")
 
 
-@check
+@check(judges=("PROTO-MESSAGE-FORMAT", "PROTO-ASCII"))
 def message_grammar(observed: Observed, transcript: tuple[TranscriptEntry, ...] = ()) -> list[Finding]:
     """Every robot message is ASCII ``[dddd][body]`` with a four-digit code and nothing after the body.
 
@@ -61,30 +61,29 @@ def message_grammar(observed: Observed, transcript: tuple[TranscriptEntry, ...] 
     if structure:
         findings.append(
             Deviation(
-                MESSAGE_GRAMMAR.id,
-                MESSAGE_GRAMMAR.section,
-                "[dddd][body], nothing before, between or after the brackets",
-                _show(frame),
-                f"malformed message on the {port} port: " + "; ".join(str(issue) for issue in structure),
-                transcript,
+                requirement=MESSAGE_GRAMMAR.id,
+                expected="[dddd][body], nothing before, between or after the brackets",
+                observed=_show(frame),
+                message=f"malformed message on the {port} port: "
+                + "; ".join(str(issue) for issue in structure),
+                transcript=transcript,
             )
         )
     if text:
         findings.append(
             Deviation(
-                ASCII_ONLY.id,
-                ASCII_ONLY.section,
-                "printable ASCII only",
-                _show(frame),
-                f"non-ASCII or control byte in a message on the {port} port: "
+                requirement=ASCII_ONLY.id,
+                expected="printable ASCII only",
+                observed=_show(frame),
+                message=f"non-ASCII or control byte in a message on the {port} port: "
                 + "; ".join(str(issue) for issue in text),
-                transcript,
+                transcript=transcript,
             )
         )
     return findings
 
 
-@check
+@check(judges=("PROTO-MESSAGE-NUL",))
 def message_framing(stream: bytes, port: str, transcript: tuple[TranscriptEntry, ...] = ()) -> list[Finding]:
     """The robot ends every message with a single NUL: no end-line terminators, no empty frames.
 
@@ -98,41 +97,39 @@ def message_framing(stream: bytes, port: str, transcript: tuple[TranscriptEntry,
     if end_lines:
         findings.append(
             Deviation(
-                MESSAGE_FRAMING.id,
-                MESSAGE_FRAMING.section,
-                "each message terminated by one NUL (0x00)",
-                f"{end_lines} message(s) followed by an end-line; first bytes {_show(stream[:80])}",
-                f"messages on the {port_name(port)} port are terminated by an end-line instead of NUL",
-                transcript,
+                requirement=MESSAGE_FRAMING.id,
+                expected="each message terminated by one NUL (0x00)",
+                observed=f"{end_lines} message(s) followed by an end-line; first bytes {_show(stream[:80])}",
+                message=f"messages on the {port_name(port)} port are terminated by an end-line instead "
+                f"of NUL",
+                transcript=transcript,
             )
         )
     empty = sum(1 for frame in frames if frame == b"")
     if empty:
         findings.append(
             Deviation(
-                MESSAGE_FRAMING.id,
-                MESSAGE_FRAMING.section,
-                "a single NUL between messages",
-                f"{empty} empty frame(s) (consecutive NULs)",
-                f"messages on the {port_name(port)} port are separated by more than one NUL",
-                transcript,
+                requirement=MESSAGE_FRAMING.id,
+                expected="a single NUL between messages",
+                observed=f"{empty} empty frame(s) (consecutive NULs)",
+                message=f"messages on the {port_name(port)} port are separated by more than one NUL",
+                transcript=transcript,
             )
         )
     if not findings and tail.startswith(b"[") and tail.endswith(b"]") and len(tail) >= 8:
         findings.append(
             Deviation(
-                MESSAGE_FRAMING.id,
-                MESSAGE_FRAMING.section,
-                "each message terminated by one NUL (0x00)",
-                f"unterminated message {_show(tail[-80:])}",
-                f"the last message on the {port_name(port)} port was never terminated",
-                transcript,
+                requirement=MESSAGE_FRAMING.id,
+                expected="each message terminated by one NUL (0x00)",
+                observed=f"unterminated message {_show(tail[-80:])}",
+                message=f"the last message on the {port_name(port)} port was never terminated",
+                transcript=transcript,
             )
         )
     return findings
 
 
-@check
+@check(judges=("PROTO-MONITOR-NO-BLANKS", "PROTO-CONTROL-BLANKS"))
 def no_blanks_on_monitoring_port(
     observed: Observed,
     codes: Mapping[int, CodeSpec],
@@ -160,26 +157,26 @@ def no_blanks_on_monitoring_port(
     if port_name(observed.port) != MONITORING:
         return [
             Note(
-                CONTROL_BLANKS.id,
-                CONTROL_BLANKS.section,
-                _show(frame),
-                f"blank in a control-port message ({text}); the chapter forbids blanks only on the "
+                requirement=CONTROL_BLANKS.id,
+                observed=_show(frame),
+                message=f"blank in a control-port message ({text}); the chapter forbids blanks only on the "
                 "monitoring port",
             )
         ]
     return [
         Deviation(
-            NO_BLANKS.id,
-            NO_BLANKS.section,
-            "no blank spaces in monitoring-port messages",
-            _show(frame),
-            f"blank in a monitoring-port message: {text}",
-            transcript,
+            requirement=NO_BLANKS.id,
+            expected="no blank spaces in monitoring-port messages",
+            observed=_show(frame),
+            message=f"blank in a monitoring-port message: {text}",
+            transcript=transcript,
         )
     ]
 
 
-@check
+@check(
+    judges=("CODE-*", "PROTO-NUMBER-FORMAT"), enforces=("codes.payload@control", "codes.payload@monitoring")
+)
 def payload_conforms(
     message: RobotMessage,
     code: CodeSpec,
@@ -203,12 +200,11 @@ def payload_conforms(
     if decimals:
         findings.append(
             Deviation(
-                NUMBER_FORMAT.id,
-                NUMBER_FORMAT.section,
-                "floating-point return values with at most nine decimals",
-                str(message),
-                f"[{message.code}]: " + "; ".join(str(i) for i in decimals),
-                transcript,
+                requirement=NUMBER_FORMAT.id,
+                expected="floating-point return values with at most nine decimals",
+                observed=str(message),
+                message=f"[{message.code}]: " + "; ".join(str(i) for i in decimals),
+                transcript=transcript,
             )
         )
     if others:
@@ -219,28 +215,26 @@ def payload_conforms(
             if not [i for i in reading_issues if i.rule is not IssueRule.TOO_MANY_DECIMALS]:
                 findings.append(
                     Note(
-                        code.id,
-                        code.section,
-                        str(message),
-                        f"[{message.code}] follows the other reading {label}, not the chosen one "
+                        requirement=code.id,
+                        observed=str(message),
+                        message=f"[{message.code}] follows the other reading {label}, not the chosen one "
                         f"({_describe(spec)})",
                     )
                 )
                 return findings
         findings.append(
             Deviation(
-                code.id,
-                code.section,
-                _describe(spec),
-                str(message),
-                f"payload of [{message.code}] does not conform: " + "; ".join(str(i) for i in others),
-                transcript,
+                requirement=code.id,
+                expected=_describe(spec),
+                observed=str(message),
+                message=f"payload of [{message.code}] does not conform: " + "; ".join(str(i) for i in others),
+                transcript=transcript,
             )
         )
     return findings
 
 
-@check
+@check(judges=("CODE-*", "PROTO-CODE-ONLY"), enforces=("codes.ports",))
 def sent_on_documented_port(
     observed: Observed,
     codes: Mapping[int, CodeSpec],
@@ -264,10 +258,9 @@ def sent_on_documented_port(
     if spec is None:
         return [
             Note(
-                CODE_ONLY.id,
-                CODE_ONLY.section,
-                str(message),
-                f"[{message.code}] on the {port} port is in none of the chapter's tables (a firmware "
+                requirement=CODE_ONLY.id,
+                observed=str(message),
+                message=f"[{message.code}] on the {port} port is in none of the chapter's tables (a firmware "
                 "difference, e.g. codes known to the vendor client only)",
             )
         ]
@@ -280,20 +273,19 @@ def sent_on_documented_port(
         if port in tuple(_get(reading, "ports") or ()):
             return [
                 Note(
-                    spec.id,
-                    spec.section,
-                    f"{message} on the {port} port",
-                    f"[{message.code}] on the {port} port follows another reading: {_get(reading, 'source')}",
+                    requirement=spec.id,
+                    observed=f"{message} on the {port} port",
+                    message=f"[{message.code}] on the {port} port follows another reading: "
+                    f"{_get(reading, 'source')}",
                 )
             ]
     return [
         Deviation(
-            spec.id,
-            spec.section,
-            f"[{message.code}] only on the {' and '.join(sorted(ports)) or 'no'} port",
-            f"{message} on the {port} port",
-            f"[{message.code}] was sent on the {port} port, which its table does not list",
-            transcript,
+            requirement=spec.id,
+            expected=f"[{message.code}] only on the {' and '.join(sorted(ports)) or 'no'} port",
+            observed=f"{message} on the {port} port",
+            message=f"[{message.code}] was sent on the {port} port, which its table does not list",
+            transcript=transcript,
         )
     ]
 

@@ -53,12 +53,14 @@ def cycle_timestamps(messages: Sequence[RobotMessage]) -> list[int]:
     return stamps
 
 
-@check
+@check(
+    judges=("MON-*", "CMD-*"),
+    enforces=("robots.monitoring@period",),
+)
 def monitoring_period_conformance(
     cycle_stamps_us: Sequence[int],
     interval_s: float,
     requirement: str,
-    section: str,
     tolerance: float = 0.25,
     arrival_times: Sequence[float] = (),
     transcript: tuple[TranscriptEntry, ...] = (),
@@ -72,12 +74,11 @@ def monitoring_period_conformance(
     if len(cycle_stamps_us) < 3:
         return [
             Deviation(
-                requirement,
-                section,
-                f"periodic cycles every {interval_s} s",
-                f"{len(cycle_stamps_us)} end-of-cycle message(s)",
-                "too few monitoring cycles arrived to measure the period",
-                transcript,
+                requirement=requirement,
+                expected=f"periodic cycles every {interval_s} s",
+                observed=f"{len(cycle_stamps_us)} end-of-cycle message(s)",
+                message="too few monitoring cycles arrived to measure the period",
+                transcript=transcript,
             )
         ]
     findings: list[Finding] = []
@@ -87,12 +88,11 @@ def monitoring_period_conformance(
     if abs(mean - interval_s) > slack:
         findings.append(
             Deviation(
-                requirement,
-                section,
-                f"mean period {interval_s * 1000:.3f} ms ± {slack * 1000:.3f} ms",
-                f"mean period {mean * 1000:.3f} ms over {spans} cycles (robot timestamps)",
-                "the monitoring period differs from the monitoring interval",
-                transcript,
+                requirement=requirement,
+                expected=f"mean period {interval_s * 1000:.3f} ms ± {slack * 1000:.3f} ms",
+                observed=f"mean period {mean * 1000:.3f} ms over {spans} cycles (robot timestamps)",
+                message="the monitoring period differs from the monitoring interval",
+                transcript=transcript,
             )
         )
     if len(arrival_times) >= 3:
@@ -100,24 +100,23 @@ def monitoring_period_conformance(
         if abs(arrival_mean - interval_s) > 2 * slack:
             findings.append(
                 Deviation(
-                    requirement,
-                    section,
-                    f"cycles arriving every {interval_s * 1000:.3f} ms ± {2 * slack * 1000:.3f} ms",
-                    f"mean arrival period {arrival_mean * 1000:.3f} ms over {len(arrival_times) - 1} cycles",
-                    "the monitoring cycles do not arrive at the monitoring interval",
-                    transcript,
+                    requirement=requirement,
+                    expected=f"cycles arriving every {interval_s * 1000:.3f} ms ± {2 * slack * 1000:.3f} ms",
+                    observed=f"mean arrival period {arrival_mean * 1000:.3f} ms over "
+                    f"{len(arrival_times) - 1} cycles",
+                    message="the monitoring cycles do not arrive at the monitoring interval",
+                    transcript=transcript,
                 )
             )
     return findings
 
 
-@check
+@check(judges=("MON-*", "PROTO-*", "CMD-*"), enforces=("codes.prd@monitoring", "codes.opt@monitoring"))
 def periodic_set_conformance(
     messages: Sequence[RobotMessage],
     expected: Collection[int],
     codes: Mapping[int, CodeSpec],
     requirement: str,
-    section: str,
     open_codes: Collection[int] = (),
     skip_cycles: int = 0,
     transcript: tuple[TranscriptEntry, ...] = (),
@@ -132,12 +131,11 @@ def periodic_set_conformance(
     if not cycles:
         return [
             Deviation(
-                requirement,
-                section,
-                f"monitoring cycles with {sorted(expected)} closed by [2230]",
-                f"{len(messages)} message(s), no complete cycle",
-                "no complete monitoring cycle was received",
-                transcript,
+                requirement=requirement,
+                expected=f"monitoring cycles with {sorted(expected)} closed by [2230]",
+                observed=f"{len(messages)} message(s), no complete cycle",
+                message="no complete monitoring cycle was received",
+                transcript=transcript,
             )
         ]
     periodic = periodic_codes(codes)
@@ -159,38 +157,35 @@ def periodic_set_conformance(
     for code, count in sorted(missing.items()):
         findings.append(
             Deviation(
-                requirement,
-                section,
-                f"[{code}] in every cycle",
-                f"[{code}] missing from {count} of {total} cycle(s)",
-                f"the periodic message [{code}] is missing from the monitoring cycles",
-                transcript,
+                requirement=requirement,
+                expected=f"[{code}] in every cycle",
+                observed=f"[{code}] missing from {count} of {total} cycle(s)",
+                message=f"the periodic message [{code}] is missing from the monitoring cycles",
+                transcript=transcript,
             )
         )
     for code, count in sorted(extra.items()):
         findings.append(
             Deviation(
-                requirement,
-                section,
-                f"only {sorted(wanted)} periodically",
-                f"[{code}] in {count} of {total} cycle(s)",
-                f"the periodic message [{code}] is sent although it is not enabled",
-                transcript,
+                requirement=requirement,
+                expected=f"only {sorted(wanted)} periodically",
+                observed=f"[{code}] in {count} of {total} cycle(s)",
+                message=f"the periodic message [{code}] is sent although it is not enabled",
+                transcript=transcript,
             )
         )
     for code, count in sorted(opened_seen.items()):
         findings.append(
             Note(
-                requirement,
-                section,
-                f"[{code}] in {count} of {total} cycle(s)",
-                f"the sources disagree whether [{code}] is periodic by default (errata)",
+                requirement=requirement,
+                observed=f"[{code}] in {count} of {total} cycle(s)",
+                message=f"the sources disagree whether [{code}] is periodic by default (errata)",
             )
         )
     return findings
 
 
-@check
+@check(judges=("MON-*",), enforces=("codes.prd@monitoring",))
 def end_of_cycle_last(
     messages: Sequence[RobotMessage],
     codes: Mapping[int, CodeSpec],
@@ -233,40 +228,37 @@ def end_of_cycle_last(
     if saw_periodic and not saw_end:
         findings.append(
             Deviation(
-                requirement,
-                section,
-                "every cycle closed by [2230][t]",
-                "periodic data but no [2230]",
-                "the monitoring stream has no end-of-cycle message",
-                transcript,
+                requirement=requirement,
+                expected="every cycle closed by [2230][t]",
+                observed="periodic data but no [2230]",
+                message="the monitoring stream has no end-of-cycle message",
+                transcript=transcript,
             )
         )
     if late:
         findings.append(
             Deviation(
-                requirement,
-                section,
-                "[2230] is the last message of its cycle",
-                f"{len(late)} message(s) of a closed cycle, first: {late[0]}",
-                "data of a monitoring cycle arrived after the cycle's [2230]",
-                transcript,
+                requirement=requirement,
+                expected="[2230] is the last message of its cycle",
+                observed=f"{len(late)} message(s) of a closed cycle, first: {late[0]}",
+                message="data of a monitoring cycle arrived after the cycle's [2230]",
+                transcript=transcript,
             )
         )
     if unclosed:
         findings.append(
             Deviation(
-                requirement,
-                section,
-                "one [2230] after each cycle's data",
-                f"{len(unclosed)} time(s): {unclosed[0]}",
-                "a monitoring cycle was not closed by [2230]",
-                transcript,
+                requirement=requirement,
+                expected="one [2230] after each cycle's data",
+                observed=f"{len(unclosed)} time(s): {unclosed[0]}",
+                message="a monitoring cycle was not closed by [2230]",
+                transcript=transcript,
             )
         )
     return findings
 
 
-@check
+@check(judges=("MON-*",))
 def timestamps_monotonic(
     messages: Sequence[RobotMessage],
     codes: Mapping[int, CodeSpec],
@@ -300,22 +292,20 @@ def timestamps_monotonic(
         return []
     return [
         Deviation(
-            requirement,
-            section,
-            "monotonic µs timestamps (strictly increasing for [2230])",
-            f"{len(backwards)} step(s) back, first: {backwards[0]}",
-            "monitoring timestamps went backwards",
-            transcript,
+            requirement=requirement,
+            expected="monotonic µs timestamps (strictly increasing for [2230])",
+            observed=f"{len(backwards)} step(s) back, first: {backwards[0]}",
+            message="monitoring timestamps went backwards",
+            transcript=transcript,
         )
     ]
 
 
-@check
+@check(judges=("MON-*", "PROTO-*", "CMD-*"))
 def enabled_set_reported(
     reply: RobotMessage | None,
     expected: Collection[int],
     requirement: str,
-    section: str,
     transcript: tuple[TranscriptEntry, ...] = (),
 ) -> list[Finding]:
     """SetRealTimeMonitoring / GetRealTimeMonitoring answer [2117] listing exactly the enabled codes.
@@ -330,11 +320,10 @@ def enabled_set_reported(
             return []
     return [
         Deviation(
-            requirement,
-            section,
-            f"[2117][{','.join(str(code) for code in wanted)}]",
-            str(reply) if reply is not None else "no reply",
-            "the enabled real-time set reported is not the one requested",
-            transcript,
+            requirement=requirement,
+            expected=f"[2117][{','.join(str(code) for code in wanted)}]",
+            observed=str(reply) if reply is not None else "no reply",
+            message="the enabled real-time set reported is not the one requested",
+            transcript=transcript,
         )
     ]

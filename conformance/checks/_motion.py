@@ -18,13 +18,13 @@ END_OF_BLOCK = (
 END_OF_MOVEMENT = 3004  # Table 2: "[3004][End of movement.] The robot has stopped moving."
 
 
-@check
+@check(judges=("CODE-3030", "CODE-3040"))
 def checkpoint_reported(
     checkpoints: Sequence[int],
     messages: Sequence[RobotMessage],
     cleared: bool,
-    reached_requirement: tuple[str, str] = ("CODE-3030", "3.2.2"),
-    discarded_requirement: tuple[str, str] = ("CODE-3040", "3.2.2"),
+    reached_requirement: str = "CODE-3030",
+    discarded_requirement: str = "CODE-3040",
     transcript: tuple[TranscriptEntry, ...] = (),
 ) -> list[Finding]:
     """Each checkpoint set is reported once: [3030][n] when reached, in order, or [3040][n] when discarded.
@@ -40,22 +40,22 @@ def checkpoint_reported(
         if [n for n in reached if n in checkpoints] != list(checkpoints):
             findings.append(
                 Deviation(
-                    *reached_requirement,
-                    " ".join(f"[3030][{n}]" for n in checkpoints),
-                    " ".join(f"[3030][{n}]" for n in reached) or "no [3030]",
-                    "checkpoints were not all reported as reached, in order",
-                    transcript,
+                    requirement=reached_requirement,
+                    expected=" ".join(f"[3030][{n}]" for n in checkpoints),
+                    observed=" ".join(f"[3030][{n}]" for n in reached) or "no [3030]",
+                    message="checkpoints were not all reported as reached, in order",
+                    transcript=transcript,
                 )
             )
         stray = [n for n in discarded if n in checkpoints]
         if stray:
             findings.append(
                 Deviation(
-                    *discarded_requirement,
-                    "no [3040] when no motion was cleared",
-                    " ".join(f"[3040][{n}]" for n in stray),
-                    "checkpoints were discarded although the motion completed",
-                    transcript,
+                    requirement=discarded_requirement,
+                    expected="no [3040] when no motion was cleared",
+                    observed=" ".join(f"[3040][{n}]" for n in stray),
+                    message="checkpoints were discarded although the motion completed",
+                    transcript=transcript,
                 )
             )
         return findings
@@ -64,33 +64,33 @@ def checkpoint_reported(
     if unaccounted:
         findings.append(
             Deviation(
-                *discarded_requirement,
-                " ".join(f"[3030][{n}] or [3040][{n}]" for n in unaccounted),
-                f"reached {reached or 'none'}, discarded {discarded or 'none'}",
-                "pending checkpoints were neither reached nor discarded when the motion was cleared",
-                transcript,
+                requirement=discarded_requirement,
+                expected=" ".join(f"[3030][{n}] or [3040][{n}]" for n in unaccounted),
+                observed=f"reached {reached or 'none'}, discarded {discarded or 'none'}",
+                message="pending checkpoints were neither reached nor discarded when the motion was cleared",
+                transcript=transcript,
             )
         )
     if twice:
         findings.append(
             Deviation(
-                *discarded_requirement,
-                "each checkpoint reported exactly once",
-                f"reported more than once: {twice}",
-                "a checkpoint was reported both reached and discarded, or twice",
-                transcript,
+                requirement=discarded_requirement,
+                expected="each checkpoint reported exactly once",
+                observed=f"reported more than once: {twice}",
+                message="a checkpoint was reported both reached and discarded, or twice",
+                transcript=transcript,
             )
         )
     return findings
 
 
-@check
+@check(judges=("CODE-3012", "CODE-3004"))
 def eob_eom_conformance(
     messages: Sequence[RobotMessage],
     eob_enabled: bool,
     eom_enabled: bool,
-    eob_requirement: tuple[str, str] = ("CODE-3012", "3.2.2"),
-    eom_requirement: tuple[str, str] = ("CODE-3004", "3.2.2"),
+    eob_requirement: str = "CODE-3012",
+    eom_requirement: str = "CODE-3004",
     transcript: tuple[TranscriptEntry, ...] = (),
 ) -> list[Finding]:
     """After a block of motion ends, [3012] comes once if EOB is on, [3004] at least once if EOM is on.
@@ -105,53 +105,52 @@ def eob_eom_conformance(
     if eob_enabled and eob != 1:
         findings.append(
             Deviation(
-                *eob_requirement,
-                "one [3012][End of block.] when the block ends (EOB enabled)",
-                f"{eob} [3012]",
-                "end of block was not reported exactly once",
-                transcript,
+                requirement=eob_requirement,
+                expected="one [3012][End of block.] when the block ends (EOB enabled)",
+                observed=f"{eob} [3012]",
+                message="end of block was not reported exactly once",
+                transcript=transcript,
             )
         )
     if not eob_enabled and eob:
         findings.append(
             Deviation(
-                *eob_requirement,
-                "no [3012] (EOB disabled)",
-                f"{eob} [3012]",
-                "end of block was reported although disabled",
-                transcript,
+                requirement=eob_requirement,
+                expected="no [3012] (EOB disabled)",
+                observed=f"{eob} [3012]",
+                message="end of block was reported although disabled",
+                transcript=transcript,
             )
         )
     if eom_enabled and eom == 0:
         findings.append(
             Deviation(
-                *eom_requirement,
-                "[3004][End of movement.] when the robot stops (EOM enabled)",
-                "no [3004]",
-                "end of movement was not reported",
-                transcript,
+                requirement=eom_requirement,
+                expected="[3004][End of movement.] when the robot stops (EOM enabled)",
+                observed="no [3004]",
+                message="end of movement was not reported",
+                transcript=transcript,
             )
         )
     if not eom_enabled and eom:
         findings.append(
             Deviation(
-                *eom_requirement,
-                "no [3004] (EOM disabled)",
-                f"{eom} [3004]",
-                "end of movement was reported although disabled",
-                transcript,
+                requirement=eom_requirement,
+                expected="no [3004] (EOM disabled)",
+                observed=f"{eom} [3004]",
+                message="end of movement was reported although disabled",
+                transcript=transcript,
             )
         )
     return findings
 
 
-@check
+@check(judges=("CMD-*",))
 def position_reached(
     reported: RobotMessage | None,
     target: Sequence[float],
     tolerance: float,
     requirement: str,
-    section: str,
     skip_timestamp: bool = True,
     transcript: tuple[TranscriptEntry, ...] = (),
 ) -> list[Finding]:
@@ -167,12 +166,11 @@ def position_reached(
     if numbers is None or len(numbers) != len(target):
         return [
             Deviation(
-                requirement,
-                section,
-                f"position ({wanted})",
-                str(reported) if reported is not None else "no position reported",
-                "the reached position could not be read",
-                transcript,
+                requirement=requirement,
+                expected=f"position ({wanted})",
+                observed=str(reported) if reported is not None else "no position reported",
+                message="the reached position could not be read",
+                transcript=transcript,
             )
         ]
     errors = [abs(a - b) for a, b in zip(numbers, target, strict=True)]
@@ -180,11 +178,10 @@ def position_reached(
         return []
     return [
         Deviation(
-            requirement,
-            section,
-            f"position ({wanted}) ± {tolerance:g}",
-            str(reported),
-            f"the robot did not reach the target (largest error {max(errors):g})",
-            transcript,
+            requirement=requirement,
+            expected=f"position ({wanted}) ± {tolerance:g}",
+            observed=str(reported),
+            message=f"the robot did not reach the target (largest error {max(errors):g})",
+            transcript=transcript,
         )
     ]

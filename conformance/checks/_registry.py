@@ -1,9 +1,17 @@
-"""The registry of named checks: name → pure predicate, its docstring's first paragraph is the property.
+"""The registry of named checks: one signature for every verdict the suite makes.
 
-Like schemathesis' ``checks.py`` (``not_a_server_error``, ``status_code_conformance``), every check is a
-plain function whose name says the property it verifies. Users pick checks by name or glob
-(``--checks 'payload_*,-no_blanks_on_monitoring_port'``); the suite asks :func:`check_enabled` before it
-applies one.
+Like schemathesis' ``checks.py`` (``not_a_server_error``, ``status_code_conformance``, each registered with
+``@schemathesis.check`` and picked with ``--checks`` / ``--exclude-checks``), a check here is a pure
+function turned into a :class:`Check` by :func:`check`, which states
+
+* its ``name`` (the function's), and the ``property`` it verifies (its docstring's first paragraph);
+* ``judges``: the requirement ids it can report on, as ``fnmatch`` patterns (``CMD-*``, ``PROTO-BANNER``);
+* ``enforces``: the spec keys whose content it enforces (``commands.replies``, ``codes.payload@monitoring``,
+  see ``_enforcement.SPEC_KEYS``), so that ``spec lint`` can tell a constraint that no check enforces.
+
+The function keeps its own typed parameters: ``Check`` is generic over them (``ParamSpec``), so
+``Driver.judge(payload_conforms, message, code)`` is type-checked against ``payload_conforms`` itself.
+Users pick checks by name or glob (``--checks 'payload_*' --exclude-checks no_blanks_on_monitoring_port``).
 """
 
 from __future__ import annotations
@@ -13,45 +21,72 @@ import inspect
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
-from typing import Any, TypeVar
+from typing import Generic, ParamSpec
 
 from conformance.checks._findings import Finding
 
-CheckFunction = Callable[..., list[Finding]]
-_F = TypeVar("_F", bound=Callable[..., Any])
+P = ParamSpec("P")
 
 
 @dataclass(frozen=True)
-class Check:
-    """One registered check: its name, the function, and the property it verifies (from the docstring)."""
+class Check(Generic[P]):
+    """One registered check: its name, what it verifies, what it judges and enforces, and the function."""
 
     name: str
-    function: CheckFunction
+    function: Callable[P, list[Finding]]
     property: str
+    judges: tuple[str, ...]  # requirement id patterns (fnmatch) the check's findings can name
+    enforces: tuple[str, ...]  # spec keys (``key`` or ``key@scope``) whose content the check enforces
 
-    def __call__(self, *args: Any, **kwargs: Any) -> list[Finding]:
+    def __call__(self, *args: P.args, **kwargs: P.kwargs) -> list[Finding]:
         return self.function(*args, **kwargs)
 
-
-_CHECKS: dict[str, Check] = {}
-
-
-def check(function: _F) -> _F:
-    """Register ``function`` under its own name; its docstring must state the property it verifies."""
-    doc = inspect.getdoc(function)
-    if not doc:
-        raise TypeError(f"check {function.__name__} needs a docstring stating its property")
-    name = function.__name__
-    if name in _CHECKS and _CHECKS[name].function is not function:
-        raise ValueError(f"a check named {name!r} is already registered")
-    summary = " ".join(doc.split("\n\n", 1)[0].split())
-    _CHECKS[name] = Check(name, function, summary)
-    return function
+    def judges_requirement(self, requirement: str) -> bool:
+        """True when a finding on ``requirement`` (``CMD-X/suffix`` counts as ``CMD-X``) is this check's."""
+        base = requirement.split("/", 1)[0]
+        return any(fnmatch.fnmatchcase(base, pattern) for pattern in self.judges)
 
 
-def registered_checks() -> Mapping[str, Check]:
+_CHECKS: dict[str, Check[...]] = {}
+
+
+def check(
+    *, judges: Iterable[str], enforces: Iterable[str] = ()
+) -> Callable[[Callable[P, list[Finding]]], Check[P]]:
+    """Register the decorated function as a check; its docstring must state the property it verifies.
+
+    ``judges`` must name at least one requirement pattern: a check that judges nothing cannot fail.
+    """
+    judged = tuple(judges)
+    enforced = tuple(enforces)
+    if not judged:
+        raise TypeError("a check must name the requirements it judges")
+
+    def register(function: Callable[P, list[Finding]]) -> Check[P]:
+        doc = inspect.getdoc(function)
+        if not doc:
+            raise TypeError(f"check {function.__name__} needs a docstring stating its property")
+        name = function.__name__
+        if name in _CHECKS and _CHECKS[name].function is not function:
+            raise ValueError(f"a check named {name!r} is already registered")
+        summary = " ".join(doc.split("\n\n", 1)[0].split())
+        registered = Check(name, function, summary, judged, enforced)
+        _CHECKS[name] = registered
+        return registered
+
+    return register
+
+
+def registered_checks() -> Mapping[str, Check[...]]:
     """Every registered check by name (read-only view)."""
     return MappingProxyType(_CHECKS)
+
+
+class UnknownCheck(KeyError):
+    """A selection names a check that is not registered (a usage error, not a silent no-op)."""
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else "unknown check"
 
 
 def select_checks(expression: str | Iterable[str] | None) -> frozenset[str]:
@@ -59,7 +94,7 @@ def select_checks(expression: str | Iterable[str] | None) -> frozenset[str]:
 
     ``None``, ``""`` or ``"all"`` pick every check. Otherwise a comma-separated list (or an iterable) of
     names or globs; an item starting with ``-`` or ``not `` removes what it matches. A list made only of
-    removals starts from every check. Unknown names raise ``KeyError`` (a usage error, not a silent no-op).
+    removals starts from every check. Unknown names raise :class:`UnknownCheck`.
     """
     if expression is None:
         return frozenset(_CHECKS)
@@ -81,10 +116,34 @@ def select_checks(expression: str | Iterable[str] | None) -> frozenset[str]:
     return frozenset(selected)
 
 
+def check_selection(
+    checks: Iterable[str] | None = None, exclude_checks: Iterable[str] | None = None
+) -> frozenset[str] | None:
+    """The checks a run applies: ``checks`` (names or globs; none given: every check) minus
+    ``exclude_checks``. ``None`` means every check. Unknown names raise :class:`UnknownCheck`."""
+    wanted = [item for item in (checks or ()) if item.strip()]
+    unwanted = [item for item in (exclude_checks or ()) if item.strip()]
+    if not wanted and not unwanted:
+        return None
+    selected = select_checks(wanted) if wanted else frozenset(_CHECKS)
+    for pattern in unwanted:
+        selected -= _matching(pattern.strip())
+    return selected
+
+
+def check_names(text: str | None) -> tuple[str, ...]:
+    """``NAME,NAME,…`` as given to ``--checks`` / ``--exclude-checks``, every name known (else
+    :class:`UnknownCheck`)."""
+    names = tuple(item.strip() for item in (text or "").split(",") if item.strip())
+    for name in names:
+        _matching(name)
+    return names
+
+
 def check_enabled(name: str, selection: frozenset[str] | None) -> bool:
     """True when ``name`` is in ``selection`` (``None`` means every check)."""
     if name not in _CHECKS:
-        raise KeyError(f"unknown check {name!r}")
+        raise UnknownCheck(f"unknown check {name!r}")
     return selection is None or name in selection
 
 
@@ -99,5 +158,5 @@ def _strip_exclusion(item: str) -> str:
 def _matching(pattern: str) -> set[str]:
     found = {name for name in _CHECKS if fnmatch.fnmatchcase(name, pattern)}
     if not found:
-        raise KeyError(f"no check matches {pattern!r}; known checks: {', '.join(sorted(_CHECKS))}")
+        raise UnknownCheck(f"no check is named {pattern!r} (`meca-conformance checks` lists them)")
     return found

@@ -87,7 +87,7 @@ def alternate_codes(command: CommandSpec, codes: Mapping[int, CodeSpec]) -> dict
 _TABLE_NUMBER = {"error": "1", "response": "2", "monitoring": "3"}
 
 
-@check
+@check(judges=("CMD-*",), enforces=("commands.replies@reply", "commands.errors@reply"))
 def reply_code_documented(
     command: CommandSpec,
     reply: RobotMessage,
@@ -106,10 +106,9 @@ def reply_code_documented(
             return []
         return [
             Note(
-                command.id,
-                command.section,
-                str(reply),
-                f"{command.name} is not an MCS500 command; an MCS500 answered [{reply.code}] "
+                requirement=command.id,
+                observed=str(reply),
+                message=f"{command.name} is not an MCS500 command; an MCS500 answered [{reply.code}] "
                 f"(the spec expects one of {sorted(command.other_robot_replies or ()) or 'nothing stated'})",
             )
         ]
@@ -120,10 +119,10 @@ def reply_code_documented(
     if reply.code in alternates:
         return [
             Note(
-                command.id,
-                command.section,
-                str(reply),
-                f"{command.name} answered [{reply.code}], the code {alternates[reply.code]} gives; the "
+                requirement=command.id,
+                observed=str(reply),
+                message=f"{command.name} answered [{reply.code}], the code {alternates[reply.code]} "
+                f"gives; the "
                 f"reading chosen is {sorted(command.replies or ())} ({_errata_of(command)})",
             )
         ]
@@ -131,10 +130,10 @@ def reply_code_documented(
         # Errata I-16: §3.3.1 refuses every command in error mode, the pages allow most in any state.
         return [
             Note(
-                command.id,
-                command.section,
-                str(reply),
-                f"{command.name} answered [1011] (in error); §3.3.1 and the command pages disagree (I-16)",
+                requirement=command.id,
+                observed=str(reply),
+                message=f"{command.name} answered [1011] (in error); §3.3.1 and the command pages "
+                f"disagree (I-16)",
             )
         ]
     if "replies" in command.open_keys and _success_code(reply.code, codes):
@@ -142,22 +141,22 @@ def reply_code_documented(
         # reading, so another success response is recorded, never blamed.
         return [
             Note(
-                command.id,
-                command.section,
-                str(reply),
-                f"{command.name} answered [{reply.code}]: its page prints no reply (replies open); the "
+                requirement=command.id,
+                observed=str(reply),
+                message=f"{command.name} answered [{reply.code}]: its page prints no reply (replies "
+                f"open); the "
                 f"reading chosen is {sorted(command.replies or ())}",
             )
         ]
     return [
         Deviation(
-            command.id,
-            command.section,
-            _expected_codes(command),
-            str(reply),
-            f"{command.name} got [{reply.code}], which is neither one of its documented replies or errors "
+            requirement=command.id,
+            expected=_expected_codes(command),
+            observed=str(reply),
+            message=f"{command.name} got [{reply.code}], which is neither one of its documented replies "
+            f"or errors "
             "nor a generic code that applies to it",
-            transcript,
+            transcript=transcript,
         )
     ]
 
@@ -168,7 +167,15 @@ def _success_code(code: int, codes: Mapping[int, CodeSpec]) -> bool:
     return 2000 <= code <= 2999 and (spec is None or "error" not in spec.tables)
 
 
-@check
+@check(
+    judges=("CMD-*",),
+    enforces=(
+        "commands.args@robot",
+        "robots.joints@arguments",
+        "robots.settings@arguments",
+        "robots.monitoring@arguments",
+    ),
+)
 def invalid_argument_rejected(
     command: CommandSpec,
     sent: str,
@@ -189,32 +196,28 @@ def invalid_argument_rejected(
         expected.add(JOINT_OVER_LIMIT)
     if range_error is not None:
         expected.add(range_error)
-    return _refused_with(command.id, command.section, sent, reply, expected, "an argument error", transcript)
+    return _refused_with(command.id, sent, reply, expected, "an argument error", transcript)
 
 
-@check
+@check(judges=("PROTO-*", "CMD-*"))
 def unknown_command_rejected(
     sent: str,
     reply: RobotMessage | None,
     requirement: str = UNKNOWN_COMMAND_RULE.id,
-    section: str = UNKNOWN_COMMAND_RULE.section,
     transcript: tuple[TranscriptEntry, ...] = (),
 ) -> list[Finding]:
     """An unknown (or empty) command name is answered with [1001].
 
     Table 1: "[1001][Empty command or command unrecognized. - Command: '…'] Unknown or empty command."
     """
-    return _refused_with(
-        requirement, section, sent, reply, {UNKNOWN_COMMAND}, "an unknown command", transcript
-    )
+    return _refused_with(requirement, sent, reply, {UNKNOWN_COMMAND}, "an unknown command", transcript)
 
 
-@check
+@check(judges=("PROTO-*", "CMD-*"))
 def syntax_error_rejected(
     sent: str,
     reply: RobotMessage | None,
     requirement: str = SYNTAX_ERROR_RULE.id,
-    section: str = SYNTAX_ERROR_RULE.section,
     transcript: tuple[TranscriptEntry, ...] = (),
 ) -> list[Finding]:
     """A command with a missing parenthesis or comma is answered with [1002].
@@ -222,15 +225,14 @@ def syntax_error_rejected(
     Table 1: "[1002][Syntax error, symbol missing. - Command: '…'] A parenthesis or a comma has been
     omitted."
     """
-    return _refused_with(requirement, section, sent, reply, {SYNTAX_ERROR}, "a syntax error", transcript)
+    return _refused_with(requirement, sent, reply, {SYNTAX_ERROR}, "a syntax error", transcript)
 
 
-@check
+@check(judges=("PROTO-*",))
 def overlong_command_rejected(
     sent_length: int,
     reply: RobotMessage | None,
     requirement: str = MAX_LENGTH_RULE.id,
-    section: str = MAX_LENGTH_RULE.section,
     transcript: tuple[TranscriptEntry, ...] = (),
 ) -> list[Finding]:
     """Too many characters before the terminator are answered with [3003].
@@ -240,7 +242,6 @@ def overlong_command_rejected(
     """
     return _refused_with(
         requirement,
-        section,
         f"a command of {sent_length} characters",
         reply,
         {COMMAND_TOO_LONG},
@@ -257,7 +258,7 @@ _REFUSAL_BY_PRECONDITION: dict[str, int] = {
 }
 
 
-@check
+@check(judges=("CMD-*",), enforces=("commands.requires@reply",))
 def precondition_refusal(
     command: CommandSpec,
     unmet: str,
@@ -284,7 +285,6 @@ def precondition_refusal(
         return [_module_absent(command, reply, unmet)]
     findings = _refused_with(
         command.id,
-        command.section,
         command.name,
         reply,
         expected,
@@ -295,16 +295,15 @@ def precondition_refusal(
         return findings
     return [
         Note(
-            command.id,
-            command.section,
-            str(reply) if reply is not None else "no reply",
-            f"{command.name} with its precondition '{unmet}' unmet: the page states no error code "
+            requirement=command.id,
+            observed=str(reply) if reply is not None else "no reply",
+            message=f"{command.name} with its precondition '{unmet}' unmet: the page states no error code "
             f"(by Table 1 it would be {sorted(expected)})",
         )
     ]
 
 
-@check
+@check(judges=("CMD-*",), enforces=("commands.requires@reply",))
 def refused_in_error_mode(
     command: CommandSpec,
     reply: RobotMessage | None,
@@ -320,7 +319,6 @@ def refused_in_error_mode(
     if command.execution == "queued" or command.category == "motion":
         return _refused_with(
             command.id,
-            command.section,
             command.name,
             reply,
             {IN_ERROR},
@@ -332,10 +330,16 @@ def refused_in_error_mode(
         what = "refused it with [1011] (as §3.3.1 says)"
     else:
         what = "executed it (as its page allows in any state)"
-    return [Note(command.id, command.section, observed, f"in error mode the robot {what}: {command.name}")]
+    return [
+        Note(
+            requirement=command.id,
+            observed=observed,
+            message=f"in error mode the robot {what}: {command.name}",
+        )
+    ]
 
 
-@check
+@check(judges=("CODE-*",), enforces=("codes.error_mode@status",))
 def error_mode_entered(
     code: CodeSpec,
     status: RobotMessage | None,
@@ -353,12 +357,11 @@ def error_mode_entered(
     if not error_seen:
         findings.append(
             Deviation(
-                code.id,
-                code.section,
-                f"[{code.code}] sent when the fault occurs",
-                "no such message",
-                f"the fault was raised but [{code.code}] never arrived",
-                transcript,
+                requirement=code.id,
+                expected=f"[{code.code}] sent when the fault occurs",
+                observed="no such message",
+                message=f"the fault was raised but [{code.code}] never arrived",
+                transcript=transcript,
             )
         )
     es = _status_field(status, 3)
@@ -368,53 +371,48 @@ def error_mode_entered(
         if es != 1:
             findings.append(
                 Deviation(
-                    code.id,
-                    code.section,
-                    "[2007] with es = 1 (error mode)",
-                    observed,
-                    f"after [{code.code}] the robot is not in error mode",
-                    transcript,
+                    requirement=code.id,
+                    expected="[2007] with es = 1 (error mode)",
+                    observed=observed,
+                    message=f"after [{code.code}] the robot is not in error mode",
+                    transcript=transcript,
                 )
             )
         elif pm != 1:
             findings.append(
                 Deviation(
-                    code.id,
-                    code.section,
-                    "[2007] with pm = 1 while in error mode (GetStatusRobot page)",
-                    observed,
-                    f"in error mode after [{code.code}] the motion is not paused",
-                    transcript,
+                    requirement=code.id,
+                    expected="[2007] with pm = 1 while in error mode (GetStatusRobot page)",
+                    observed=observed,
+                    message=f"in error mode after [{code.code}] the motion is not paused",
+                    transcript=transcript,
                 )
             )
     elif mode == "none":
         if es == 1:
             findings.append(
                 Deviation(
-                    code.id,
-                    code.section,
-                    "no error mode ([2007] es = 0)",
-                    observed,
-                    f"[{code.code}] is not an error, yet the robot entered error mode",
-                    transcript,
+                    requirement=code.id,
+                    expected="no error mode ([2007] es = 0)",
+                    observed=observed,
+                    message=f"[{code.code}] is not an error, yet the robot entered error mode",
+                    transcript=transcript,
                 )
             )
     else:
         findings.append(
             Note(
-                code.id,
-                code.section,
-                observed,
-                f"whether [{code.code}] enters error mode is not stated; es = {es}",
+                requirement=code.id,
+                observed=observed,
+                message=f"whether [{code.code}] enters error mode is not stated; es = {es}",
             )
         )
     return findings
 
 
-@check
+@check(judges=("PROTO-*", "CMD-*"))
 def equivalent_reply(
     requirement: str,
-    section: str,
     variant: str,
     reference: RobotMessage | None,
     reply: RobotMessage | None,
@@ -432,20 +430,18 @@ def equivalent_reply(
             return []
     return [
         Deviation(
-            requirement,
-            section,
-            f"the reply to the canonical form: [{reference.code}] with {_shape(reference)} value(s)",
-            str(reply) if reply is not None else "no reply",
-            f"{variant} got a different reply than the canonical form",
-            transcript,
+            requirement=requirement,
+            expected=f"the reply to the canonical form: [{reference.code}] with {_shape(reference)} value(s)",
+            observed=str(reply) if reply is not None else "no reply",
+            message=f"{variant} got a different reply than the canonical form",
+            transcript=transcript,
         )
     ]
 
 
-@check
+@check(judges=("PROTO-*", "CMD-*"))
 def variant_handled(
     requirement: str,
-    section: str,
     variant: str,
     reference: RobotMessage | None,
     reply: RobotMessage | None,
@@ -463,17 +459,16 @@ def variant_handled(
         return []
     return [
         Deviation(
-            requirement,
-            section,
-            f"the command handled, as its canonical form ([{reference.code}])",
-            str(reply),
-            f"{variant} was refused as an unknown or malformed command",
-            transcript,
+            requirement=requirement,
+            expected=f"the command handled, as its canonical form ([{reference.code}])",
+            observed=str(reply),
+            message=f"{variant} was refused as an unknown or malformed command",
+            transcript=transcript,
         )
     ]
 
 
-@check
+@check(judges=("PROTO-CONTROL-SECOND-REFUSED",))
 def second_control_connection_refused(
     requirement: str,
     section: str,
@@ -491,29 +486,27 @@ def second_control_connection_refused(
     if first_message is None or first_message.code != ANOTHER_USER:
         findings.append(
             Deviation(
-                requirement,
-                section,
-                "[3001][Another user is already connected, closing connection.]",
-                str(first_message) if first_message is not None else "no message",
-                "a second control connection was not refused with [3001]",
-                transcript,
+                requirement=requirement,
+                expected="[3001][Another user is already connected, closing connection.]",
+                observed=str(first_message) if first_message is not None else "no message",
+                message="a second control connection was not refused with [3001]",
+                transcript=transcript,
             )
         )
     if not closed_by_robot:
         findings.append(
             Deviation(
-                requirement,
-                section,
-                "the robot closes the second control connection",
-                "the connection stayed open",
-                "the second control connection was not closed by the robot",
-                transcript,
+                requirement=requirement,
+                expected="the robot closes the second control connection",
+                observed="the connection stayed open",
+                message="the second control connection was not closed by the robot",
+                transcript=transcript,
             )
         )
     return findings
 
 
-@check
+@check(judges=("PROTO-BANNER*",), enforces=("robots.banner@control", "robots.banner@monitoring"))
 def banner_received(
     requirement: str,
     section: str,
@@ -531,21 +524,19 @@ def banner_received(
     if first_message is None or first_message.code != 3000:
         return [
             Deviation(
-                requirement,
-                section,
-                "[3000][Connected to …] as the first message",
-                str(first_message) if first_message is not None else "no message",
-                f"no banner on a new {port} connection",
-                transcript,
+                requirement=requirement,
+                expected="[3000][Connected to …] as the first message",
+                observed=str(first_message) if first_message is not None else "no message",
+                message=f"no banner on a new {port} connection",
+                transcript=transcript,
             )
         ]
     if pattern and re.search(pattern, first_message.body) is None:
         return [
             Note(
-                requirement,
-                section,
-                str(first_message),
-                f"the {port} banner does not match the profile's pattern {pattern!r}",
+                requirement=requirement,
+                observed=str(first_message),
+                message=f"the {port} banner does not match the profile's pattern {pattern!r}",
             )
         ]
     return []
@@ -553,7 +544,6 @@ def banner_received(
 
 def _refused_with(
     requirement: str,
-    section: str,
     sent: str,
     reply: RobotMessage | None,
     expected: Collection[int],
@@ -566,32 +556,30 @@ def _refused_with(
     if reply is None:
         return [
             Deviation(
-                requirement,
-                section,
-                f"{sent} refused with {wanted}",
-                "no reply (the command was accepted silently)",
-                f"{what} was not refused: {sent}",
-                transcript,
+                requirement=requirement,
+                expected=f"{sent} refused with {wanted}",
+                observed="no reply (the command was accepted silently)",
+                message=f"{what} was not refused: {sent}",
+                transcript=transcript,
             )
         ]
     return [
         Deviation(
-            requirement,
-            section,
-            f"{sent} refused with {wanted}",
-            str(reply),
-            f"{what} got [{reply.code}] instead of {wanted}: {sent}",
-            transcript,
+            requirement=requirement,
+            expected=f"{sent} refused with {wanted}",
+            observed=str(reply),
+            message=f"{what} got [{reply.code}] instead of {wanted}: {sent}",
+            transcript=transcript,
         )
     ]
 
 
 def _module_absent(command: CommandSpec, reply: RobotMessage, unmet: str) -> Note:
     return Note(
-        command.id,
-        command.section,
-        str(reply),
-        f"{command.name}: no I/O module and the precondition '{unmet}' unmet at once; which refusal comes "
+        requirement=command.id,
+        observed=str(reply),
+        message=f"{command.name}: no I/O module and the precondition '{unmet}' unmet at once; which "
+        f"refusal comes "
         "first is not stated",
     )
 

@@ -13,7 +13,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Protocol
 
-from conformance.checks._findings import Deviation, Finding, Note
+from conformance.checks._findings import Deviation, Finding, Note, locate
 
 
 @dataclass(frozen=True)
@@ -157,29 +157,18 @@ def soften_open(findings: Iterable[Finding], requirements: Mapping[str, Requirem
     """Deviations on ``open`` requirements become notes; every section is taken from the spec entry."""
     result: list[Finding] = []
     for finding in findings:
+        located = locate(finding, requirements)
         requirement = requirements.get(finding.requirement)
-        section = requirement.section if requirement is not None else finding.section
-        if isinstance(finding, Deviation) and requirement is not None and requirement.kind == "open":
+        if isinstance(located, Deviation) and requirement is not None and requirement.kind == "open":
             result.append(
                 Note(
-                    finding.requirement,
-                    section,
-                    finding.observed,
-                    f"{finding.message} (the sources leave this open; expected by our reading: "
-                    f"{finding.expected})",
-                )
-            )
-        elif isinstance(finding, Deviation):
-            result.append(
-                Deviation(
-                    finding.requirement,
-                    section,
-                    finding.expected,
-                    finding.observed,
-                    finding.message,
-                    finding.transcript,
+                    requirement=located.requirement,
+                    section=located.section,
+                    observed=located.observed,
+                    message=f"{located.message} (the sources leave this open; expected by our reading: "
+                    f"{located.expected})",
                 )
             )
         else:
-            result.append(Note(finding.requirement, section, finding.observed, finding.message))
+            result.append(located)
     return result

@@ -55,13 +55,15 @@ def _matches(item: ExpectedLike, message: RobotMessage, code: int) -> bool:
     return item.payload is None or values_of(message) == [str(value).strip() for value in item.payload]
 
 
-@check
+@check(
+    judges=("SEQ-*", "PROTO-*", "CMD-*", "CODE-*", "MON-*"),
+    enforces=("safety.expect@control", "safety.expect@monitoring"),
+)
 def sequence_step_conformance(
     expected: Sequence[ExpectedLike],
     observed: Sequence[RobotMessage],
     any_order: bool,
     requirement: str,
-    section: str,
     step: str,
     transcript: tuple[TranscriptEntry, ...] = (),
 ) -> list[Finding]:
@@ -100,23 +102,23 @@ def sequence_step_conformance(
         order = "in any order" if any_order else "in this order"
         findings.append(
             Deviation(
-                requirement,
-                section,
-                f"{step}: {' '.join(describe_expected(item) for item in expected)} ({order})",
-                seen,
-                f"{step}: missing {' '.join(describe_expected(item) for item in missing)}",
-                transcript,
+                requirement=requirement,
+                expected=f"{step}: {' '.join(describe_expected(item) for item in expected)} ({order})",
+                observed=seen,
+                message=f"{step}: missing {' '.join(describe_expected(item) for item in missing)}",
+                transcript=transcript,
             )
         )
     for text in alternates:
-        findings.append(Note(requirement, section, text, f"{step}: the other reading's code was sent"))
+        findings.append(
+            Note(requirement=requirement, observed=text, message=f"{step}: the other reading's code was sent")
+        )
     for item in absent_optional:
         findings.append(
             Note(
-                requirement,
-                section,
-                seen,
-                f"{step}: {describe_expected(item)} (left open by the manual) not sent",
+                requirement=requirement,
+                observed=seen,
+                message=f"{step}: {describe_expected(item)} (left open by the manual) not sent",
             )
         )
     return findings
@@ -131,12 +133,11 @@ def _find(
     return None
 
 
-@check
+@check(judges=("SEQ-*", "PROTO-*", "CMD-*"), enforces=("safety.connection@step",))
 def sequence_connection_closed(
     closed: bool,
     waited_s: float,
     requirement: str,
-    section: str,
     step: str,
     transcript: tuple[TranscriptEntry, ...] = (),
 ) -> list[Finding]:
@@ -149,12 +150,11 @@ def sequence_connection_closed(
         return []
     return [
         Deviation(
-            requirement,
-            section,
-            f"{step}: the robot closes the control connection",
-            f"the connection was still open {waited_s:g} s after the step's messages",
-            f"{step}: the control connection was not closed",
-            transcript,
+            requirement=requirement,
+            expected=f"{step}: the robot closes the control connection",
+            observed=f"the connection was still open {waited_s:g} s after the step's messages",
+            message=f"{step}: the control connection was not closed",
+            transcript=transcript,
         )
     ]
 
@@ -163,11 +163,10 @@ def sequence_connection_closed(
 STANDSTILL_TOLERANCE_DEG = 1e-3
 
 
-@check
+@check(judges=("SEQ-*", "PROTO-*"), enforces=("safety.motion@step",))
 def sequence_motion_stopped(
     samples: Sequence[Sequence[float]],
     requirement: str,
-    section: str,
     step: str,
     transcript: tuple[TranscriptEntry, ...] = (),
 ) -> list[Finding]:
@@ -180,7 +179,9 @@ def sequence_motion_stopped(
     if len(samples) < 2:
         return [
             Note(
-                requirement, section, "fewer than two [2026] after the step", f"{step}: standstill not judged"
+                requirement=requirement,
+                observed="fewer than two [2026] after the step",
+                message=f"{step}: standstill not judged",
             )
         ]
     first = samples[0]
@@ -189,12 +190,11 @@ def sequence_motion_stopped(
         if moved > STANDSTILL_TOLERANCE_DEG:
             return [
                 Deviation(
-                    requirement,
-                    section,
-                    f"{step}: the robot stops at once (joint positions of [2026] unchanged)",
-                    f"joints moved by {moved:.3f} deg between {list(first)} and {list(later)}",
-                    f"{step}: the robot was still moving",
-                    transcript,
+                    requirement=requirement,
+                    expected=f"{step}: the robot stops at once (joint positions of [2026] unchanged)",
+                    observed=f"joints moved by {moved:.3f} deg between {list(first)} and {list(later)}",
+                    message=f"{step}: the robot was still moving",
+                    transcript=transcript,
                 )
             ]
     return []

@@ -17,10 +17,12 @@ def _same(expected: str, read: str, tolerance: float) -> bool:
     return expected.strip() == read.strip()
 
 
-@check
+@check(
+    judges=("CMD-*", "PROTO-*"),
+    enforces=("commands.default@readback", "commands.persistence@readback"),
+)
 def setting_value_conforms(
     requirement: str,
-    section: str,
     setting: str,
     expected: Sequence[str],
     read: Sequence[str] | None,
@@ -39,12 +41,11 @@ def setting_value_conforms(
     if read is None:
         return [
             Deviation(
-                requirement,
-                section,
-                f"{setting} reads {wanted} {why}",
-                "no readable reply",
-                f"{setting} could not be read back {why}",
-                tuple(transcript),
+                requirement=requirement,
+                expected=f"{setting} reads {wanted} {why}",
+                observed="no readable reply",
+                message=f"{setting} could not be read back {why}",
+                transcript=tuple(transcript),
             )
         ]
     got = [str(value) for value in read]
@@ -52,11 +53,10 @@ def setting_value_conforms(
         return []
     return [
         Deviation(
-            requirement,
-            section,
-            f"{setting} reads {wanted} {why}",
-            f"{got}",
-            f"{setting} is not {wanted} {why}",
-            tuple(transcript),
+            requirement=requirement,
+            expected=f"{setting} reads {wanted} {why}",
+            observed=f"{got}",
+            message=f"{setting} is not {wanted} {why}",
+            transcript=tuple(transcript),
         )
     ]

@@ -34,12 +34,11 @@ def _describe(expected: Mapping[str, int | None]) -> str:
     return ", ".join(f"{name}={value}" for name, value in expected.items() if value is not None)
 
 
-@check
+@check(judges=("CMD-*", "SEQ-*", "PROTO-*", "CODE-*", "MON-*"), enforces=("safety.status@step",))
 def status_after_command(
     status: RobotMessage | None,
     expected: Mapping[str, int | None],
     requirement: str,
-    section: str,
     after: str,
     fields: Sequence[str] = STATUS_FIELDS,
     transcript: tuple[TranscriptEntry, ...] = (),
@@ -53,24 +52,22 @@ def status_after_command(
     if status is None:
         return [
             Deviation(
-                requirement,
-                section,
-                f"a [2007] status with {_describe(wanted)}",
-                "no [2007] status",
-                f"no status was received after {after}",
-                transcript,
+                requirement=requirement,
+                expected=f"a [2007] status with {_describe(wanted)}",
+                observed="no [2007] status",
+                message=f"no status was received after {after}",
+                transcript=transcript,
             )
         ]
     values = status_values(status, fields)
     if values is None:
         return [
             Deviation(
-                requirement,
-                section,
-                f"[2007][{', '.join(fields)}] with {_describe(wanted)}",
-                str(status),
-                f"the status after {after} is not {len(fields)} integers",
-                transcript,
+                requirement=requirement,
+                expected=f"[2007][{', '.join(fields)}] with {_describe(wanted)}",
+                observed=str(status),
+                message=f"the status after {after} is not {len(fields)} integers",
+                transcript=transcript,
             )
         ]
     wrong = {name: values.get(name) for name, value in wanted.items() if values.get(name) != value}
@@ -78,22 +75,20 @@ def status_after_command(
         return []
     return [
         Deviation(
-            requirement,
-            section,
-            _describe(wanted),
-            f"{status} ({', '.join(f'{name}={value}' for name, value in wrong.items())})",
-            f"after {after} the status has {', '.join(sorted(wrong))} other than documented",
-            transcript,
+            requirement=requirement,
+            expected=_describe(wanted),
+            observed=f"{status} ({', '.join(f'{name}={value}' for name, value in wrong.items())})",
+            message=f"after {after} the status has {', '.join(sorted(wrong))} other than documented",
+            transcript=transcript,
         )
     ]
 
 
-@check
+@check(judges=("CMD-*", "MON-*", "CODE-*", "PROTO-*"), enforces=("codes.chg@monitoring",))
 def status_change_announced(
     messages: Sequence[RobotMessage],
     expected: Mapping[str, int | None],
     requirement: str,
-    section: str,
     after: str,
     fields: Sequence[str] = STATUS_FIELDS,
     transcript: tuple[TranscriptEntry, ...] = (),
@@ -112,11 +107,10 @@ def status_change_announced(
     observed = ", ".join(str(status) for status in statuses[-3:]) or "no [2007] at all"
     return [
         Deviation(
-            requirement,
-            section,
-            f"a [2007] with {_describe(wanted)} on the monitoring port",
-            observed,
-            f"the status change after {after} was not announced on the monitoring port",
-            transcript,
+            requirement=requirement,
+            expected=f"a [2007] with {_describe(wanted)} on the monitoring port",
+            observed=observed,
+            message=f"the status change after {after} was not announced on the monitoring port",
+            transcript=transcript,
         )
     ]

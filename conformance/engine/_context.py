@@ -7,14 +7,14 @@ import time
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, NoReturn
 
-from conformance.checks._findings import Deviation, Finding, Note
+from conformance.checks._findings import Deviation, Finding, Note, locate
 from conformance.engine._case import CaseBlocked, CaseDeadlineExceeded, SkipCase, SuiteError
 from conformance.engine._channels import ChannelFactory
 from conformance.engine._guard import MotionGuard
 from conformance.engine._memory import Blocker, RunMemory
 from conformance.engine._options import RunOptions, Target
 from conformance.engine._waits import WAIT_SECONDS, Wait
-from conformance.engine._wording import requirement_section, shown_message
+from conformance.engine._wording import shown_message
 from conformance.transcript import Recorder
 from conformance.transport import LinkError
 
@@ -347,11 +347,10 @@ class CaseContext:
         self.report_once(
             "monitor-port",
             Deviation(
-                "PROTO-MONITOR-PORT",
-                requirement_section(self.specs, "PROTO-MONITOR-PORT"),
-                f"a connection to the monitoring port {self.target.monitor_port}",
-                f"{error}; yet the endpoint is alive: {alive}",
-                "the monitoring port refuses connections while the control port answers",
+                requirement="PROTO-MONITOR-PORT",
+                expected=f"a connection to the monitoring port {self.target.monitor_port}",
+                observed=f"{error}; yet the endpoint is alive: {alive}",
+                message="the monitoring port refuses connections while the control port answers",
             ),
         )
         self.block(
@@ -391,8 +390,14 @@ class CaseContext:
                 raise SuiteError(f"case {self.case_id} needs {need!r}, which the engine does not know")
 
     def report(self, *findings: Finding) -> None:
-        """Record findings: a Deviation makes the outcome ``deviation``, a Note ``informational``."""
+        """Record findings: a Deviation makes the outcome ``deviation``, a Note ``informational``.
+
+        Each cites the section its requirement has in the specs (findings are built without one).
+        """
+        requirements = getattr(self.specs, "requirements", None) or {}
         for finding in findings:
+            if isinstance(finding, Deviation | Note):
+                finding = locate(finding, requirements)
             if isinstance(finding, Deviation):
                 self.deviations.append(finding)
             elif isinstance(finding, Note):

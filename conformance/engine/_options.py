@@ -61,6 +61,10 @@ class RunOptions:
     max_duration_s: float | None = None  # --max-duration; None: RUN_BOUND_S scaled by the profile
     #: Replaces the profile's time scale (tests that prove a missing message shorten every wait).
     time_scale_override: float | None = None
+    #: Check names or globs the run applies (``--checks``; empty: every check), and those it leaves
+    #: out (``--exclude-checks``); a check left out judges nothing (``suite.Driver.judge``).
+    checks: tuple[str, ...] = ()
+    exclude_checks: tuple[str, ...] = ()
 
     @property
     def run_bound_s(self) -> float:

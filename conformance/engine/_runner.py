@@ -39,7 +39,6 @@ from conformance.engine._guard import MotionGuard, motion_command_names
 from conformance.engine._memory import RunMemory
 from conformance.engine._options import RunOptions, Target
 from conformance.engine._waits import WAIT_SECONDS, Wait
-from conformance.engine._wording import requirement_section
 from conformance.transcript import Recorder
 from conformance.transport import DeadlineExceeded, LinkError
 
@@ -419,11 +418,11 @@ class Runner:
         requirement = silence.requirement or (case.requirements[0] if case.requirements else case.id)
         context.report(
             Deviation(
-                requirement,
-                requirement_section(self.specs, requirement, case.section),
-                f"{silence.awaited} within {silence.timeout:g} s",
-                f"nothing came; the endpoint is alive: {alive}",
-                f"expected {silence.awaited} within {silence.timeout:g} s; nothing came; the endpoint "
+                requirement=requirement,
+                expected=f"{silence.awaited} within {silence.timeout:g} s",
+                observed=f"nothing came; the endpoint is alive: {alive}",
+                message=f"expected {silence.awaited} within {silence.timeout:g} s; nothing came; the "
+                f"endpoint "
                 "answered the liveness probe",
             )
         )

@@ -26,7 +26,7 @@ from conformance.checks import (
 )
 from conformance.engine import SuiteError
 from conformance.suite._arguments import number_text
-from conformance.suite._cases import make_case, rule
+from conformance.suite._cases import make_case
 from conformance.suite._driver import ACTIVATION_WAIT_S, EVENT_WAIT_S, MOTION_WAIT_S, REPLY_WAIT_S, Driver
 from conformance.suite._errors import stimulate
 from conformance.suite._motion_plan import MotionPlanner, run_with_planner
@@ -97,10 +97,7 @@ def _expect(
     expected: Sequence[ExpectedMessage],
     any_order: bool = True,
 ) -> None:
-    _, section = rule(driver.specs, requirement)
-    driver.judge(
-        sequence_step_conformance, expected, messages_of(received), any_order, requirement, section, step
-    )
+    driver.judge(sequence_step_conformance, expected, messages_of(received), any_order, requirement, step)
 
 
 def _wait(driver: Driver, codes: set[int], mark: int, timeout: float = 5.0) -> bool:
@@ -164,7 +161,7 @@ def defaults_after_estop(ctx: CaseContext) -> None:
 def _defaults_after(ctx: CaseContext, deactivate: Callable[[Driver], str]) -> None:
     driver = Driver(ctx)
     specs = driver.specs
-    requirement, section = rule(specs, "PROTO-DEFAULTS-DEACTIVATION")
+    requirement = "PROTO-DEFAULTS-DEACTIVATION"
     driver.known_state(activated=True)
     changed = [(specs.commands[name], args) for name, args in DEACTIVATION_SETTINGS if name in specs.commands]
     before = {command.name: driver.read_setting(command) for command, _ in changed}
@@ -180,7 +177,6 @@ def _defaults_after(ctx: CaseContext, deactivate: Callable[[Driver], str]) -> No
             driver.judge(
                 setting_value_conforms,
                 requirement,
-                section,
                 command.readback or command.name,
                 default,
                 driver.read_setting(command),
@@ -210,8 +206,8 @@ def persistent_across_reboot(ctx: CaseContext) -> None:
     specs = driver.specs
     if not ctx.target.is_emulator:
         ctx.skip("RebootRobot restarts the robot: only on an emulator (a run with --stimulus-port)")
-    persistent, persistent_section = rule(specs, "PROTO-PERSISTENT")
-    boot, boot_section = rule(specs, "PROTO-DEFAULTS-BOOT")
+    persistent = "PROTO-PERSISTENT"
+    boot = "PROTO-DEFAULTS-BOOT"
     reboot = specs.commands["RebootRobot"]
     name_setter = specs.commands["SetRobotName"]
     driver.known_state(activated=False)
@@ -234,11 +230,10 @@ def persistent_across_reboot(ctx: CaseContext) -> None:
         if not closed:
             driver.report(
                 Deviation(
-                    reboot.id,
-                    reboot.section,
-                    "every connection closed by the reboot (§3.3.8)",
-                    "the control connection stayed open",
-                    "RebootRobot did not restart the robot",
+                    requirement=reboot.id,
+                    expected="every connection closed by the reboot (§3.3.8)",
+                    observed="the control connection stayed open",
+                    message="RebootRobot did not restart the robot",
                 )
             )
             return
@@ -246,7 +241,6 @@ def persistent_across_reboot(ctx: CaseContext) -> None:
         driver.judge(
             setting_value_conforms,
             persistent,
-            persistent_section,
             name_setter.readback or name_setter.name,
             [name],
             driver.read_setting(name_setter),
@@ -258,7 +252,6 @@ def persistent_across_reboot(ctx: CaseContext) -> None:
                 driver.judge(
                     setting_value_conforms,
                     boot,
-                    boot_section,
                     command.readback or command.name,
                     default,
                     driver.read_setting(command),
@@ -351,7 +344,7 @@ def queue_full(driver: Driver, planner: MotionPlanner) -> None:
     if not ctx.target.is_emulator and str(ctx.options.profile) not in FLOOD_PROFILES:
         ctx.skip("flooding the motion queue takes long on a robot: standard and thorough profiles only")
     requirement = "PROTO-QUEUE-FULL"
-    code_1000, code_section = rule(driver.specs, "CODE-1000")
+    code_1000 = "CODE-1000"
     queue = driver.specs.robot.data.get("queue")
     capacity = int(queue.get("capacity", 13000)) if hasattr(queue, "get") else 13000
     driver.await_reply("PauseMotion()", {2042}, REPLY_WAIT_S)
@@ -370,9 +363,7 @@ def queue_full(driver: Driver, planner: MotionPlanner) -> None:
             [ExpectedMessage(1000)],
         )
         if full:
-            driver.judge(
-                status_after_command, driver.status_message(), {"es": 0}, code_1000, code_section, "[1000]"
-            )
+            driver.judge(status_after_command, driver.status_message(), {"es": 0}, code_1000, "[1000]")
     finally:
         driver.clear_motion()
         driver.resume()

@@ -211,11 +211,10 @@ def _readback_findings(
     if read is None:
         return [
             Deviation(
-                command.id,
-                command.section,
-                f"{command.readback} reads back {list(sent)}",
-                "no readable reply",
-                f"the value set by {command.name} could not be read back",
+                requirement=command.id,
+                expected=f"{command.readback} reads back {list(sent)}",
+                observed="no readable reply",
+                message=f"the value set by {command.name} could not be read back",
             )
         ]
     if command.variadic:
@@ -228,11 +227,10 @@ def _readback_findings(
     if len(compared) < len(sent) or not same:
         return [
             Deviation(
-                command.id,
-                command.section,
-                f"{command.readback} reads back {list(sent)}",
-                f"{list(read)}",
-                f"the value read back after {command.name} differs from the value set",
+                requirement=command.id,
+                expected=f"{command.readback} reads back {list(sent)}",
+                observed=f"{list(read)}",
+                message=f"the value read back after {command.name} differs from the value set",
             )
         ]
     return []
@@ -269,15 +267,14 @@ def _judge_reply(driver: Driver, command: CommandSpec, exchange: Exchange, args:
     if message is None:
         if command.replies and not _queued(command):
             finding = Deviation(
-                command.id,
-                command.section,
-                f"a reply among {sorted(command.replies)}",
-                "no reply before the barrier",
-                f"{command.name} was not answered",
-                exchange.transcript,
+                requirement=command.id,
+                expected=f"a reply among {sorted(command.replies)}",
+                observed="no reply before the barrier",
+                message=f"{command.name} was not answered",
+                transcript=exchange.transcript,
             )
             if "replies" in command.open_keys:
-                driver.report(Note(command.id, command.section, "no reply", finding.message))
+                driver.report(Note(requirement=command.id, observed="no reply", message=finding.message))
             else:
                 driver.report(finding)
         return True
@@ -288,12 +285,12 @@ def _judge_reply(driver: Driver, command: CommandSpec, exchange: Exchange, args:
     if not refused and by_arg is not None and message.code not in by_arg:
         driver.report(
             Deviation(
-                command.id,
-                command.section,
-                f"[{'] or ['.join(str(c) for c in sorted(by_arg))}] for {invocation(command.name, args)}",
-                str(message),
-                f"{command.name} answered with the reply of another argument value",
-                exchange.transcript,
+                requirement=command.id,
+                expected=f"[{'] or ['.join(str(c) for c in sorted(by_arg))}] for "
+                f"{invocation(command.name, args)}",
+                observed=str(message),
+                message=f"{command.name} answered with the reply of another argument value",
+                transcript=exchange.transcript,
             )
         )
     return not refused
@@ -326,7 +323,6 @@ def accepted_case(specs: SpecSet, command: CommandSpec) -> Case:
                         driver.status_message(),
                         expected,
                         command.id,
-                        command.section,
                         text,
                     )
             elif success and command.readback and command.readback != "GetStatusRobot":
@@ -363,7 +359,11 @@ def other_robot_case(specs: SpecSet, command: CommandSpec) -> Case:
         exchange = driver.exchange(text)
         if exchange.message is None:
             driver.report(
-                Note(command.id, command.section, "no reply", f"an MCS500 did not answer {command.name}")
+                Note(
+                    requirement=command.id,
+                    observed="no reply",
+                    message=f"an MCS500 did not answer {command.name}",
+                )
             )
             return
         driver.judge(reply_code_documented, command, exchange.message, specs.codes, exchange.transcript)

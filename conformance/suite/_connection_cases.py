@@ -101,12 +101,11 @@ def banner_control_case(specs: SpecSet) -> Case:
                 if again:
                     driver.report(
                         Deviation(
-                            requirement,
-                            section,
-                            "[3000] once per connection, at connection time",
-                            str(again[0]),
-                            "the banner was sent again on the same control connection",
-                            exchange.transcript,
+                            requirement=requirement,
+                            expected="[3000] once per connection, at connection time",
+                            observed=str(again[0]),
+                            message="the banner was sent again on the same control connection",
+                            transcript=exchange.transcript,
                         )
                     )
         finally:
@@ -127,8 +126,14 @@ def _banner_text_note(driver: Driver, first: RobotMessage | None) -> None:
     if first is None or first.code != 3000 or pattern is None:
         return
     if not driver.specs.robot.banner_matches(first.body):
-        requirement, section = rule(driver.specs, "PROTO-BANNER-TEXT")
-        driver.report(Note(requirement, section, str(first), f"banner text does not match {pattern!r}"))
+        requirement = "PROTO-BANNER-TEXT"
+        driver.report(
+            Note(
+                requirement=requirement,
+                observed=str(first),
+                message=f"banner text does not match {pattern!r}",
+            )
+        )
 
 
 def banner_monitoring_case(specs: SpecSet) -> Case:
@@ -188,7 +193,7 @@ def _working_control(driver: Driver) -> ControlChannel:
 
 def second_control_case(specs: SpecSet) -> Case:
     requirement, section = rule(specs, "PROTO-CONTROL-SECOND-REFUSED")
-    single, single_section = rule(specs, "PROTO-CONTROL-SINGLE")
+    single = "PROTO-CONTROL-SINGLE"
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -227,11 +232,10 @@ def second_control_case(specs: SpecSet) -> Case:
             probe.close()
         driver.report(
             Deviation(
-                single,
-                single_section,
-                "the first control connection keeps working",
-                observed,
-                "the first control connection stopped answering after a second one was attempted",
+                requirement=single,
+                expected="the first control connection keeps working",
+                observed=observed,
+                message="the first control connection stopped answering after a second one was attempted",
             )
         )
 
@@ -246,7 +250,7 @@ def second_control_case(specs: SpecSet) -> Case:
 
 
 def multiple_monitoring_case(specs: SpecSet) -> Case:
-    requirement, section = rule(specs, "PROTO-MONITOR-MULTIPLE")
+    requirement = "PROTO-MONITOR-MULTIPLE"
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -262,11 +266,10 @@ def multiple_monitoring_case(specs: SpecSet) -> Case:
                 codes = sorted({m.code for m in messages if m.code is not None})
                 driver.report(
                     Deviation(
-                        requirement,
-                        section,
-                        "each monitoring connection gets the banner and the periodic stream",
-                        f"connection {index} of 3 received codes {codes}",
-                        "one of several simultaneous monitoring connections is not served",
+                        requirement=requirement,
+                        expected="each monitoring connection gets the banner and the periodic stream",
+                        observed=f"connection {index} of 3 received codes {codes}",
+                        message="one of several simultaneous monitoring connections is not served",
                     )
                 )
             else:
@@ -296,8 +299,8 @@ def _reference_pair(
     as unknown or malformed) and the equivalence of the replies is judged on ``replies_by`` (an open rule
     where no source states it, ERRATA-R-10).
     """
-    requirement, section = rule(specs, case_id.split("/", 1)[0])
-    same_replies, same_section = rule(specs, replies_by) if replies_by else (requirement, section)
+    requirement = case_id.split("/", 1)[0]
+    same_replies = replies_by if replies_by else requirement
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -310,7 +313,6 @@ def _reference_pair(
                 driver.judge(
                     variant_handled,
                     requirement,
-                    section,
                     label,
                     reference.message,
                     observed.message,
@@ -319,7 +321,6 @@ def _reference_pair(
             driver.judge(
                 equivalent_reply,
                 same_replies,
-                same_section,
                 label,
                 reference.message,
                 observed.message,
@@ -333,8 +334,8 @@ def _reference_pair(
 
 
 def unknown_command_case(specs: SpecSet) -> Case:
-    requirement, section = rule(specs, "PROTO-UNKNOWN-COMMAND")
-    on_receipt, receipt_section = rule(specs, "PROTO-ERROR-MODE-REJECTED-ON-RECEIPT-NO-ERROR")
+    requirement = "PROTO-UNKNOWN-COMMAND"
+    on_receipt = "PROTO-ERROR-MODE-REJECTED-ON-RECEIPT-NO-ERROR"
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -345,7 +346,6 @@ def unknown_command_case(specs: SpecSet) -> Case:
             UNKNOWN_COMMAND,
             exchange.message,
             requirement,
-            section,
             exchange.transcript,
         )
         driver.judge(
@@ -353,7 +353,6 @@ def unknown_command_case(specs: SpecSet) -> Case:
             driver.status_message(),
             {"es": 0},
             on_receipt,
-            receipt_section,
             UNKNOWN_COMMAND,
         )
 
@@ -368,15 +367,13 @@ def unknown_command_case(specs: SpecSet) -> Case:
 
 
 def syntax_error_case(specs: SpecSet) -> Case:
-    requirement, section = rule(specs, "PROTO-SYNTAX-ERROR")
+    requirement = "PROTO-SYNTAX-ERROR"
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
         driver.known_state(activated=None)
         exchange = driver.exchange(SYNTAX_ERROR)
-        driver.judge(
-            syntax_error_rejected, SYNTAX_ERROR, exchange.message, requirement, section, exchange.transcript
-        )
+        driver.judge(syntax_error_rejected, SYNTAX_ERROR, exchange.message, requirement, exchange.transcript)
 
     return make_case(
         specs,
@@ -397,22 +394,19 @@ def overlong_case(specs: SpecSet) -> Case:
         # The limit is the emulator's own choice (protocol.yaml framing); against other endpoints the
         # result is informational (PROTO-MAX-LENGTH is open, ERRATA-X-1).
         judged = "CODE-3003" if ctx.target.emulated else "PROTO-MAX-LENGTH"
-        requirement, section = rule(specs, judged)
+        requirement = judged
         text = "X" * (limit + 64)
         exchange = driver.exchange(text)
-        driver.judge(
-            overlong_command_rejected, len(text), exchange.message, requirement, section, exchange.transcript
-        )
+        driver.judge(overlong_command_rejected, len(text), exchange.message, requirement, exchange.transcript)
         after = driver.exchange("GetStatusRobot()")
         if after.message is None or after.message.code != 2007:
             driver.report(
                 Deviation(
-                    requirement,
-                    section,
-                    "the next command is handled normally",
-                    str(after.message) if after.message else "no reply",
-                    "after an over-long command the robot did not answer the next one",
-                    after.transcript,
+                    requirement=requirement,
+                    expected="the next command is handled normally",
+                    observed=str(after.message) if after.message else "no reply",
+                    message="after an over-long command the robot did not answer the next one",
+                    transcript=after.transcript,
                 )
             )
 
@@ -427,7 +421,7 @@ def overlong_case(specs: SpecSet) -> Case:
 
 
 def empty_frame_case(specs: SpecSet) -> Case:
-    requirement, section = rule(specs, "PROTO-EMPTY-FRAME")
+    requirement = "PROTO-EMPTY-FRAME"
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -438,10 +432,9 @@ def empty_frame_case(specs: SpecSet) -> Case:
         if codes not in ([], [1001]):
             driver.report(
                 Note(
-                    requirement,
-                    section,
-                    f"codes {codes}",
-                    "a lone NUL got something else than nothing or [1001]",
+                    requirement=requirement,
+                    observed=f"codes {codes}",
+                    message="a lone NUL got something else than nothing or [1001]",
                 )
             )
 
@@ -455,7 +448,7 @@ def empty_frame_case(specs: SpecSet) -> Case:
 
 
 def command_case_case(specs: SpecSet) -> Case:
-    requirement, section = rule(specs, "PROTO-COMMAND-CASE")
+    requirement = "PROTO-COMMAND-CASE"
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -463,10 +456,9 @@ def command_case_case(specs: SpecSet) -> Case:
         exchange = driver.exchange("getstatusrobot()")
         driver.report(
             Note(
-                requirement,
-                section,
-                str(exchange.message) if exchange.message else "no reply",
-                "reply to the name in lower case (case sensitivity is not stated)",
+                requirement=requirement,
+                observed=str(exchange.message) if exchange.message else "no reply",
+                message="reply to the name in lower case (case sensitivity is not stated)",
             )
         )
 
@@ -477,7 +469,7 @@ def command_case_case(specs: SpecSet) -> Case:
 
 def argument_blanks_case(specs: SpecSet) -> Case:
     """§3.1.3 / MC introduction: arguments "separated by commas and spaces (optional)"."""
-    requirement, section = rule(specs, "PROTO-COMMAND-SYNTAX")
+    requirement = "PROTO-COMMAND-SYNTAX"
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -490,7 +482,6 @@ def argument_blanks_case(specs: SpecSet) -> Case:
             driver.judge(
                 equivalent_reply,
                 requirement,
-                section,
                 "arguments with a blank after the comma",
                 reference.message,
                 observed.message,
@@ -500,12 +491,11 @@ def argument_blanks_case(specs: SpecSet) -> Case:
                 if observed.message.body.replace(" ", "") != reference.message.body.replace(" ", ""):
                     driver.report(
                         Deviation(
-                            requirement,
-                            section,
-                            str(reference.message),
-                            str(observed.message),
-                            "a blank after a comma changed what the command did",
-                            observed.transcript,
+                            requirement=requirement,
+                            expected=str(reference.message),
+                            observed=str(observed.message),
+                            message="a blank after a comma changed what the command did",
+                            transcript=observed.transcript,
                         )
                     )
         finally:

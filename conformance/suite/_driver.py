@@ -9,27 +9,29 @@ from __future__ import annotations
 
 from collections.abc import Callable, Collection, Iterable, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, NoReturn
+from typing import TYPE_CHECKING, NoReturn, ParamSpec
 
 from conformance.checks import (
     STATUS_FIELDS,
+    Check,
     Deviation,
     Finding,
     Note,
     alternate_codes,
     check_enabled,
+    check_selection,
     generic_codes,
     payload_conforms,
-    select_checks,
     soften_open,
     values_of,
 )
 from conformance.engine import WAIT_SECONDS, BarrierMode, SuiteError, Wait
 from conformance.engine._wording import shown_message
 from conformance.protocol import RobotMessage
-from conformance.suite._cases import section_of
 from conformance.transcript import TranscriptEntry
 from conformance.transport import DeadlineExceeded, ReceivedMessage
+
+P = ParamSpec("P")
 
 if TYPE_CHECKING:
     from conformance.engine import CaseContext
@@ -156,8 +158,8 @@ class Driver:
     def __init__(self, ctx: CaseContext) -> None:
         self.ctx = ctx
         self.specs: SpecSet = ctx.specs
-        selection = getattr(ctx.options, "checks", None)
-        self._selection = None if selection is None else select_checks(selection)
+        options = ctx.options
+        self._selection = check_selection(options.checks, options.exclude_checks)
 
     # ------------------------------------------------------------------ time
     def wait_s(self, seconds: float = REPLY_WAIT_S) -> float:
@@ -171,23 +173,27 @@ class Driver:
         return self.ctx.recorder.since(mark)
 
     # ------------------------------------------------------------------ verdicts
-    def judge(self, check: Callable[..., list[Finding]], *args: Any, **kwargs: Any) -> list[Finding]:
-        """Apply a registered check (unless deselected) and report what it finds.
+    def judge(self, check: Check[P], *args: P.args, **kwargs: P.kwargs) -> list[Finding]:
+        """Apply a registered check (unless the run's selection leaves it out) and report its findings.
 
-        Deviations on requirements whose kind is ``open`` become notes (the sources leave them open);
-        so do all findings on a command entry marked ``open`` in commands.yaml.
+        The arguments are type-checked against the check's own signature. Deviations on requirements
+        whose kind is ``open`` become notes (the sources leave them open); so do all findings on a
+        command entry marked ``open`` in commands.yaml. A finding on a requirement the check does not
+        declare it judges is the suite's defect (``SuiteError``), never the endpoint's.
         """
-        name = getattr(check, "__name__", str(check))
-        if not check_enabled(name, self._selection):
+        if not self.check_selected(check.name):
             return []
-        findings = soften_open(check(*args, **kwargs), self.specs.requirements)
-        findings = [self._open_command(f) for f in findings]
+        found = check(*args, **kwargs)
+        stray = sorted({f.requirement for f in found if not check.judges_requirement(f.requirement)})
+        if stray:
+            raise SuiteError(f"check {check.name} reported on {', '.join(stray)}, which it does not judge")
+        findings = [self._open_command(f) for f in soften_open(found, self.specs.requirements)]
         if findings:
             self.ctx.report(*findings)
         return findings
 
     def check_selected(self, name: str) -> bool:
-        """True when the run's check selection includes ``name``."""
+        """True when the run's check selection (``--checks`` / ``--exclude-checks``) includes ``name``."""
         return check_enabled(name, self._selection)
 
     def _open_command(self, finding: Finding) -> Finding:
@@ -197,10 +203,9 @@ class Driver:
         if command is None or not command.open:
             return finding
         return Note(
-            finding.requirement,
-            finding.section,
-            finding.observed,
-            f"{finding.message} (the manual does not say how an MCS500 behaves here: expected by our "
+            requirement=finding.requirement,
+            observed=finding.observed,
+            message=f"{finding.message} (the manual does not say how an MCS500 behaves here: expected by our "
             f"reading {finding.expected})",
         )
 
@@ -319,16 +324,14 @@ class Driver:
                 self._answers_no_command(silence)
             fallback = BarrierMode.REPLY
         self.ctx.memory.barrier = fallback
-        section = self.specs.requirements["CMD-SyncCmdQueue"].section
         self.ctx.report_once(
             "barrier-SyncCmdQueue",
             Deviation(
-                "CMD-SyncCmdQueue",
-                section,
-                silence.awaited,
-                f"nothing within {silence.timeout:g} s, while the endpoint answers other commands; "
+                requirement="CMD-SyncCmdQueue",
+                expected=silence.awaited,
+                observed=f"nothing within {silence.timeout:g} s, while the endpoint answers other commands; "
                 f"the run falls back to the barrier {fallback.value}",
-                "SyncCmdQueue(n) is not answered with [2097][n] (RC › SyncCmdQueue)",
+                message="SyncCmdQueue(n) is not answered with [2097][n] (RC › SyncCmdQueue)",
             ),
         )
 
@@ -446,11 +449,10 @@ class Driver:
         self.ctx.report_once(
             f"setup-failed:{goal}",
             Deviation(
-                requirement,
-                section_of(self.specs, requirement),
-                expected,
-                observed,
-                f"the set-up shared by many cases could not reach '{goal}' on this endpoint",
+                requirement=requirement,
+                expected=expected,
+                observed=observed,
+                message=f"the set-up shared by many cases could not reach '{goal}' on this endpoint",
             ),
         )
         self.ctx.block(goal, requirement, f"expected {expected}; observed {observed}")
@@ -507,11 +509,10 @@ class Driver:
             self.ctx.report_once(
                 f"setup-reply:{requirement}",
                 Deviation(
-                    requirement,
-                    section_of(self.specs, requirement),
-                    f"{expected} in reply to {text}",
-                    f"{observed} (the robot reached '{goal}' all the same)",
-                    f"{text} during a set-up was not answered as documented",
+                    requirement=requirement,
+                    expected=f"{expected} in reply to {text}",
+                    observed=f"{observed} (the robot reached '{goal}' all the same)",
+                    message=f"{text} during a set-up was not answered as documented",
                 ),
             )
         return values
@@ -602,10 +603,10 @@ class Driver:
             self.ctx.report_once(
                 f"restore:{setter.name}",
                 Deviation(
-                    setter.id,
-                    setter.section,
-                    f"{setter.readback} reads back {','.join(values)} after {setter.name}({','.join(args)})",
-                    ",".join(after),
-                    "restoring a setting did not hold: later cases run on another value",
+                    requirement=setter.id,
+                    expected=f"{setter.readback} reads back {','.join(values)} after "
+                    f"{setter.name}({','.join(args)})",
+                    observed=",".join(after),
+                    message="restoring a setting did not hold: later cases run on another value",
                 ),
             )

@@ -15,7 +15,7 @@ from conformance.checks import (
     values_of,
 )
 from conformance.suite._arguments import number_text
-from conformance.suite._cases import make_case, rule
+from conformance.suite._cases import make_case
 from conformance.suite._driver import EVENT_WAIT_S, REPLY_WAIT_S, Driver
 from conformance.suite._errors import MOTION_ERROR, enter_error_mode, leave_error_mode, stimulate
 from conformance.suite._motion_plan import MOTION_WAIT_S, MotionPlanner, next_checkpoint
@@ -65,9 +65,9 @@ def fault_enters(driver: Driver) -> None:
     except DeadlineExceeded:
         seen = False
     driver.judge(error_mode_entered, code, driver.status_message(), seen)
-    requirement, section = rule(driver.specs, "PROTO-ERROR-MODE-ENTER")
+    requirement = "PROTO-ERROR-MODE-ENTER"
     status = driver.status_message()
-    driver.judge(status_after_command, status, {"es": 1, "pm": 1}, requirement, section, f"[{MOTION_ERROR}]")
+    driver.judge(status_after_command, status, {"es": 1, "pm": 1}, requirement, f"[{MOTION_ERROR}]")
 
 
 def joint_limit_enters(driver: Driver) -> None:
@@ -104,12 +104,11 @@ def joint_limit_enters(driver: Driver) -> None:
             command = specs.commands["MoveJoints"]
             driver.report(
                 Deviation(
-                    command.id,
-                    command.section,
-                    "[1007] for a target outside the user joint limits",
-                    str(exchange.message) if exchange.message else "no reply",
-                    "a MoveJoints beyond the user joint limits was not refused with [1007]",
-                    exchange.transcript,
+                    requirement=command.id,
+                    expected="[1007] for a target outside the user joint limits",
+                    observed=str(exchange.message) if exchange.message else "no reply",
+                    message="a MoveJoints beyond the user joint limits was not refused with [1007]",
+                    transcript=exchange.transcript,
                 )
             )
             spec = specs.codes[1007]
@@ -150,7 +149,7 @@ def data_requests(driver: Driver) -> None:
 
 
 def queue_cleared(driver: Driver) -> None:
-    requirement, section = rule(driver.specs, "PROTO-ERROR-MODE-CLEARS-QUEUE")
+    requirement = "PROTO-ERROR-MODE-CLEARS-QUEUE"
     planner = MotionPlanner(driver)
     start = planner.joints()
     driver.await_reply("PauseMotion()", {2042}, REPLY_WAIT_S)
@@ -164,11 +163,10 @@ def queue_cleared(driver: Driver) -> None:
         number,
         mark,
         Deviation(
-            requirement,
-            section,
-            f"[3040][{number}] when error mode clears the queue",
-            "no [3040]",
-            "the pending checkpoint was not discarded on entering error mode",
+            requirement=requirement,
+            expected=f"[3040][{number}] when error mode clears the queue",
+            observed="no [3040]",
+            message="the pending checkpoint was not discarded on entering error mode",
         ),
     )
     leave_error_mode(driver)
@@ -177,11 +175,10 @@ def queue_cleared(driver: Driver) -> None:
     if any(m.code == 3030 and (m.body or "").strip() == str(number) for m in window):
         driver.report(
             Deviation(
-                requirement,
-                section,
-                "the motion queued before the error never runs",
-                f"[3030][{number}] after ResumeMotion (then [3030][{after}])",
-                "error mode did not clear the motion queue",
+                requirement=requirement,
+                expected="the motion queued before the error never runs",
+                observed=f"[3030][{number}] after ResumeMotion (then [3030][{after}])",
+                message="error mode did not clear the motion queue",
             )
         )
     if planner.joints() != start:
@@ -205,12 +202,12 @@ def refused_checkpoint_discarded(driver: Driver) -> None:
             number,
             mark,
             Deviation(
-                code.id,
-                code.section,
-                f"[3040][{number}] after SetCheckpoint({number}) was refused with [1011] (ERRATA-R-11)",
-                "no [3040]",
-                "a checkpoint refused in error mode, which will never be reached, was not discarded",
-                exchange.transcript,
+                requirement=code.id,
+                expected=f"[3040][{number}] after SetCheckpoint({number}) was refused with [1011] "
+                f"(ERRATA-R-11)",
+                observed="no [3040]",
+                message="a checkpoint refused in error mode, which will never be reached, was not discarded",
+                transcript=exchange.transcript,
             ),
         )
     finally:
@@ -231,18 +228,17 @@ def _expect_discarded(driver: Driver, number: int, mark: int, missing: Deviation
 
 
 def reset_and_resume(driver: Driver) -> None:
-    reset, reset_section = rule(driver.specs, "PROTO-ERROR-MODE-RESET")
-    resume, resume_section = rule(driver.specs, "PROTO-ERROR-MODE-RESUME-NEEDED")
+    reset = "PROTO-ERROR-MODE-RESET"
+    resume = "PROTO-ERROR-MODE-RESUME-NEEDED"
     enter_error_mode(driver)
     reply = driver.await_reply("ResetError()", {2005, 2006}, REPLY_WAIT_S)
     if reply.code != 2005:
         driver.report(
             Deviation(
-                reset,
-                reset_section,
-                "[2005][The error was reset.]",
-                str(reply.message),
-                "ResetError in error",
+                requirement=reset,
+                expected="[2005][The error was reset.]",
+                observed=str(reply.message),
+                message="ResetError in error",
             )
         )
     driver.judge(
@@ -250,35 +246,30 @@ def reset_and_resume(driver: Driver) -> None:
         driver.status_message(),
         {"es": 0, "pm": 1},
         resume,
-        resume_section,
         "ResetError",
     )
     again = driver.await_reply("ResetError()", {2005, 2006}, REPLY_WAIT_S)
     if again.code != 2006:
         driver.report(
             Deviation(
-                reset,
-                reset_section,
-                "[2006][There was no error to reset.]",
-                str(again.message),
-                "ResetError again",
+                requirement=reset,
+                expected="[2006][There was no error to reset.]",
+                observed=str(again.message),
+                message="ResetError again",
             )
         )
     driver.resume()
-    driver.judge(
-        status_after_command, driver.status_message(), {"pm": 0}, resume, resume_section, "ResumeMotion"
-    )
+    driver.judge(status_after_command, driver.status_message(), {"pm": 0}, resume, "ResumeMotion")
 
 
 def none_while_deactivated(driver: Driver) -> None:
-    requirement, section = rule(driver.specs, "PROTO-ERROR-MODE-NOT-WHEN-DEACTIVATED")
+    requirement = "PROTO-ERROR-MODE-NOT-WHEN-DEACTIVATED"
     stimulate(driver, f"fault {MOTION_ERROR}")
     driver.judge(
         status_after_command,
         driver.status_message(),
         {"es": 0},
         requirement,
-        section,
         "a fault while deactivated",
     )
 

@@ -31,7 +31,7 @@ from conformance.checks import (
 )
 from conformance.engine import WAIT_SECONDS, SuiteError, Wait
 from conformance.suite._arguments import number_text
-from conformance.suite._cases import make_case, section_of
+from conformance.suite._cases import make_case
 from conformance.suite._driver import ACTIVATION_WAIT_S, REPLY_WAIT_S, Driver, documented_reply_codes
 from conformance.suite._errors import stimulate
 from conformance.suite._motion_plan import MotionPlanner
@@ -109,16 +109,14 @@ def _queued_refused(driver: Driver, joints: list[float] | None) -> None:
 
 def _reset_and_resume(driver: Driver, code: CodeSpec) -> None:
     """ResetError → [2005], es = 0; ResumeMotion → [2043], pm = 0 (§3.3.1)."""
-    specs = driver.specs
     reply = driver.await_reply("ResetError()", {2005, 2006, NOT_RESETTABLE}, REPLY_WAIT_S)
     if reply.code != 2005:
         driver.report(
             Deviation(
-                RESET,
-                section_of(specs, RESET),
-                "[2005][The error was reset.]",
-                str(reply.message) if reply.message is not None else "no reply",
-                f"ResetError after the resettable fault [{code.code}] did not reset it",
+                requirement=RESET,
+                expected="[2005][The error was reset.]",
+                observed=str(reply.message) if reply.message is not None else "no reply",
+                message=f"ResetError after the resettable fault [{code.code}] did not reset it",
             )
         )
     driver.judge(
@@ -126,18 +124,16 @@ def _reset_and_resume(driver: Driver, code: CodeSpec) -> None:
         driver.status_message(),
         {"es": 0},
         RESET,
-        section_of(specs, RESET),
         "ResetError",
     )
     resumed = driver.await_reply("ResumeMotion()", {2043}, REPLY_WAIT_S)
     if resumed.code != 2043:
         driver.report(
             Deviation(
-                RESUME,
-                section_of(specs, RESUME),
-                "[2043][Motion resumed.]",
-                str(resumed.message) if resumed.message is not None else "no reply",
-                f"ResumeMotion after resetting [{code.code}] did not resume",
+                requirement=RESUME,
+                expected="[2043][Motion resumed.]",
+                observed=str(resumed.message) if resumed.message is not None else "no reply",
+                message=f"ResumeMotion after resetting [{code.code}] did not resume",
             )
         )
     driver.judge(
@@ -145,7 +141,6 @@ def _reset_and_resume(driver: Driver, code: CodeSpec) -> None:
         driver.status_message(),
         {"es": 0, "pm": 0},
         RESUME,
-        section_of(specs, RESUME),
         "ResumeMotion",
     )
     driver.exercise("CODE-2005", "CODE-2043")
@@ -153,8 +148,6 @@ def _reset_and_resume(driver: Driver, code: CodeSpec) -> None:
 
 def _reset_refused(driver: Driver, code: CodeSpec) -> None:
     """ResetError answers [1025] and es stays 1 (open rule: anything else is a note)."""
-    specs = driver.specs
-    section = section_of(specs, NOT_RESETTABLE_RULE)
     reply = driver.await_reply("ResetError()", {2005, 2006, NOT_RESETTABLE}, REPLY_WAIT_S)
     observed = str(reply.message) if reply.message is not None else "no reply"
     if reply.code == NOT_RESETTABLE:
@@ -162,10 +155,9 @@ def _reset_refused(driver: Driver, code: CodeSpec) -> None:
     else:
         driver.report(
             Note(
-                NOT_RESETTABLE_RULE,
-                section,
-                observed,
-                f"ResetError after the non-resettable fault [{code.code}] was answered {observed}, "
+                requirement=NOT_RESETTABLE_RULE,
+                observed=observed,
+                message=f"ResetError after the non-resettable fault [{code.code}] was answered {observed}, "
                 f"not [{NOT_RESETTABLE}] (the exact reply is not stated)",
             )
         )
@@ -173,10 +165,9 @@ def _reset_refused(driver: Driver, code: CodeSpec) -> None:
     if values.get("es") != 1:
         driver.report(
             Note(
-                NOT_RESETTABLE_RULE,
-                section,
-                f"[2007] {values}",
-                f"after ResetError the non-resettable fault [{code.code}] is cleared "
+                requirement=NOT_RESETTABLE_RULE,
+                observed=f"[2007] {values}",
+                message=f"after ResetError the non-resettable fault [{code.code}] is cleared "
                 f"(es = {values.get('es')})",
             )
         )
@@ -230,7 +221,6 @@ def fault_case(specs: SpecSet, code: CodeSpec) -> Case:
                     status,
                     {"es": 1, "pm": 1},
                     ENTER,
-                    section_of(specs, ENTER),
                     f"[{code.code}]",
                 )
                 if driver.status().get("es") == 1:

@@ -99,17 +99,20 @@ class _Summary:
             if isinstance(finding, Deviation):
                 result.append(
                     Deviation(
-                        finding.requirement,
-                        finding.section,
-                        finding.expected,
-                        finding.observed,
-                        finding.message + suffix,
-                        finding.transcript,
+                        requirement=finding.requirement,
+                        expected=finding.expected,
+                        observed=finding.observed,
+                        message=finding.message + suffix,
+                        transcript=finding.transcript,
                     )
                 )
             else:
                 result.append(
-                    Note(finding.requirement, finding.section, finding.observed, finding.message + suffix)
+                    Note(
+                        requirement=finding.requirement,
+                        observed=finding.observed,
+                        message=finding.message + suffix,
+                    )
                 )
         return result
 

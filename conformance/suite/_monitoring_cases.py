@@ -117,7 +117,6 @@ def _judge_periodic_set(
         default_periodic_codes(driver.specs) | expected,
         driver.specs.codes,
         requirement,
-        section,
         open_default_codes(driver.specs),
         min_cycles,
     )
@@ -133,7 +132,7 @@ def _judge_stream(driver: Driver, received: Sequence[ReceivedMessage]) -> None:
 
 
 def state_on_connect_case(specs: SpecSet) -> Case:
-    requirement, section = rule(specs, "MON-STATE-ON-CONNECT")
+    requirement = "MON-STATE-ON-CONNECT"
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -144,11 +143,10 @@ def state_on_connect_case(specs: SpecSet) -> Case:
         if 2007 not in codes:
             driver.report(
                 Deviation(
-                    requirement,
-                    section,
-                    "[3000] and the status [2007] before or with the first cycle",
-                    f"codes {codes[:20]}",
-                    "a new monitoring connection did not get the robot's initial state",
+                    requirement=requirement,
+                    expected="[3000] and the status [2007] before or with the first cycle",
+                    observed=f"codes {codes[:20]}",
+                    message="a new monitoring connection did not get the robot's initial state",
                 )
             )
 
@@ -187,7 +185,7 @@ def default_set_case(specs: SpecSet) -> Case:
 
 
 def interval_case(specs: SpecSet) -> Case:
-    requirement, section = rule(specs, "MON-INTERVAL")
+    requirement = "MON-INTERVAL"
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -209,7 +207,6 @@ def interval_case(specs: SpecSet) -> Case:
                     cycle_timestamps(messages_of(received)),
                     interval,
                     requirement,
-                    section,
                     0.25,
                     [m.time for m in ends],
                 )
@@ -238,9 +235,9 @@ def replace_case(specs: SpecSet) -> Case:
             monitor = ctx.open_monitor()
             set_realtime(driver, ["All"])
             reply = set_realtime(driver, ["2201"])
-            driver.judge(enabled_set_reported, reply, {2201}, requirement, section)
+            driver.judge(enabled_set_reported, reply, {2201}, requirement)
             read = driver.exchange("GetRealTimeMonitoring()").message
-            driver.judge(enabled_set_reported, read, {2201}, requirement, section)
+            driver.judge(enabled_set_reported, read, {2201}, requirement)
             received = collect_cycles(driver, monitor, CYCLES + 2)
             _judge_stream(driver, received)
             _judge_periodic_set(driver, received, {2201}, requirement, section)
@@ -265,7 +262,7 @@ def all_case(specs: SpecSet) -> Case:
         with realtime_set_restored(driver):
             monitor = ctx.open_monitor()
             reply = set_realtime(driver, ["All"])
-            driver.judge(enabled_set_reported, reply, everything, requirement, section)
+            driver.judge(enabled_set_reported, reply, everything, requirement)
             received = collect_cycles(driver, monitor, CYCLES + 2)
             _judge_stream(driver, received)
             periodic = {code for code in everything if specs.codes[code].prd}
@@ -326,7 +323,7 @@ def _status_announcer(activation: int) -> Callable[[list[ReceivedMessage]], bool
 
 
 def state_change_case(specs: SpecSet) -> Case:
-    requirement, section = rule(specs, "MON-STATE-ON-CHANGE")
+    requirement = "MON-STATE-ON-CHANGE"
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -349,7 +346,6 @@ def state_change_case(specs: SpecSet) -> Case:
                 messages_of(received),
                 dict(expected),
                 requirement,
-                section,
                 command,
             )
 
@@ -365,7 +361,7 @@ def state_change_case(specs: SpecSet) -> Case:
 
 
 def events_case(specs: SpecSet) -> Case:
-    requirement, section = rule(specs, "MON-EVENTS")
+    requirement = "MON-EVENTS"
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -380,11 +376,10 @@ def events_case(specs: SpecSet) -> Case:
             except DeadlineExceeded:
                 driver.report(
                     Deviation(
-                        requirement,
-                        section,
-                        "[2044][The motion was cleared.] on the monitoring port",
-                        "no [2044]",
-                        "ClearMotion was not announced on the monitoring port",
+                        requirement=requirement,
+                        expected="[2044][The motion was cleared.] on the monitoring port",
+                        observed="no [2044]",
+                        message="ClearMotion was not announced on the monitoring port",
                     )
                 )
         finally:
@@ -436,11 +431,10 @@ def control_copy_case(specs: SpecSet) -> Case:
         if len(late) > 1:
             driver.report(
                 Deviation(
-                    requirement,
-                    section,
-                    "no periodic data on the control port after SetCtrlPortMonitoring(0)",
-                    f"{len(late)} [2230] on the control port",
-                    "the copy of the monitoring stream did not stop",
+                    requirement=requirement,
+                    expected="no periodic data on the control port after SetCtrlPortMonitoring(0)",
+                    observed=f"{len(late)} [2230] on the control port",
+                    message="the copy of the monitoring stream did not stop",
                 )
             )
 

@@ -23,7 +23,7 @@ from conformance.checks import (
     values_of,
 )
 from conformance.suite._arguments import number_text
-from conformance.suite._cases import make_case, rule
+from conformance.suite._cases import make_case
 from conformance.suite._driver import ASYNCHRONOUS_CODES, EVENT_WAIT_S, REPLY_WAIT_S, Driver
 from conformance.suite._motion_plan import MOTION_WAIT_S, MotionPlanner, next_checkpoint, run_with_planner
 from conformance.transport import DeadlineExceeded
@@ -72,7 +72,6 @@ def joints_reached(driver: Driver, planner: MotionPlanner) -> None:
             target,
             tolerance,
             command.id,
-            command.section,
         )
 
 
@@ -90,7 +89,6 @@ def pose_reached(driver: Driver, planner: MotionPlanner) -> None:
         target,
         0.01,
         command.id,
-        command.section,
     )
 
 
@@ -116,10 +114,14 @@ def checkpoints_in_order(driver: Driver, planner: MotionPlanner) -> None:
     window = driver.barrier(mark)
     driver.judge(checkpoint_reported, numbers, messages_of(window), False)
     # MC › SetCheckpoint says [3030] goes to both ports; Table 3 does not list it (ERRATA-I-23).
-    requirement, section = rule(driver.specs, "MON-CHECKPOINT-3030")
+    requirement = "MON-CHECKPOINT-3030"
     on_monitor = [m for m in monitor.since(monitor_mark) if m.code == 3030]
     driver.report(
-        Note(requirement, section, f"{len(on_monitor)} [3030] on the monitoring port", "recorded (I-23)")
+        Note(
+            requirement=requirement,
+            observed=f"{len(on_monitor)} [3030] on the monitoring port",
+            message="recorded (I-23)",
+        )
     )
 
 
@@ -146,7 +148,7 @@ def cleared_checkpoints(driver: Driver, planner: MotionPlanner) -> None:
     driver.judge(checkpoint_reported, numbers, messages_of(window), True)
     status = driver.status_message()
     command = driver.specs.commands["ClearMotion"]
-    driver.judge(status_after_command, status, {"pm": 1}, command.id, command.section, "ClearMotion")
+    driver.judge(status_after_command, status, {"pm": 1}, command.id, "ClearMotion")
     driver.resume()
 
 
@@ -154,9 +156,7 @@ def pause_keeps_queue(driver: Driver, planner: MotionPlanner) -> None:
     pause = driver.specs.commands["PauseMotion"]
     resume = driver.specs.commands["ResumeMotion"]
     driver.await_reply("PauseMotion()", {2042}, REPLY_WAIT_S)
-    driver.judge(
-        status_after_command, driver.status_message(), {"pm": 1}, pause.id, pause.section, "PauseMotion"
-    )
+    driver.judge(status_after_command, driver.status_message(), {"pm": 1}, pause.id, "PauseMotion")
     mark = driver.control.mark()
     number = next_checkpoint()
     driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joint_target()) + ")")
@@ -166,11 +166,10 @@ def pause_keeps_queue(driver: Driver, planner: MotionPlanner) -> None:
     if any(m.code == 3030 and (m.body or "").strip() == str(number) for m in held):
         driver.report(
             Deviation(
-                pause.id,
-                pause.section,
-                "queued motion waits while paused",
-                f"[3030][{number}] before ResumeMotion",
-                "motion queued while paused was executed without ResumeMotion",
+                requirement=pause.id,
+                expected="queued motion waits while paused",
+                observed=f"[3030][{number}] before ResumeMotion",
+                message="motion queued while paused was executed without ResumeMotion",
             )
         )
     resume_mark = driver.control.mark()
@@ -184,16 +183,13 @@ def pause_keeps_queue(driver: Driver, planner: MotionPlanner) -> None:
     except DeadlineExceeded:
         driver.report(
             Deviation(
-                resume.id,
-                resume.section,
-                f"[3030][{number}] once the motion resumed",
-                "no checkpoint",
-                "the queue kept during the pause did not run after ResumeMotion",
+                requirement=resume.id,
+                expected=f"[3030][{number}] once the motion resumed",
+                observed="no checkpoint",
+                message="the queue kept during the pause did not run after ResumeMotion",
             )
         )
-    driver.judge(
-        status_after_command, driver.status_message(), {"pm": 0}, resume.id, resume.section, "ResumeMotion"
-    )
+    driver.judge(status_after_command, driver.status_message(), {"pm": 0}, resume.id, "ResumeMotion")
 
 
 def eob_eom(driver: Driver, planner: MotionPlanner) -> None:
@@ -224,7 +220,7 @@ def queued_setting_waits(driver: Driver, planner: MotionPlanner) -> None:
     GetRtTrf and GetTrf report the most recently received TRF (DR chapter introduction), so the proof is
     the TCP pose (GetRtTargetCartPos, computed with the TRF in effect): a TRF 5 mm along z moves it 5 mm.
     """
-    requirement, section = rule(driver.specs, "PROTO-QUEUED")
+    requirement = "PROTO-QUEUED"
     trf = _frame(driver, "GetTrf()", 2014)
     if trf is None:
         driver.ctx.skip("GetTrf gave no TRF to restore")
@@ -241,11 +237,10 @@ def queued_setting_waits(driver: Driver, planner: MotionPlanner) -> None:
         if not _close(while_paused, start):
             driver.report(
                 Deviation(
-                    requirement,
-                    section,
-                    f"TCP pose still {start} while the queued SetTrf waits behind the paused motion",
-                    f"{while_paused}",
-                    "a queued setting took effect before the motion queued ahead of it",
+                    requirement=requirement,
+                    expected=f"TCP pose still {start} while the queued SetTrf waits behind the paused motion",
+                    observed=f"{while_paused}",
+                    message="a queued setting took effect before the motion queued ahead of it",
                 )
             )
         driver.resume()
@@ -259,11 +254,10 @@ def queued_setting_waits(driver: Driver, planner: MotionPlanner) -> None:
         if abs(shift - 5.0) > 0.01 or abs(after[0] - start[0]) > 0.01 or abs(after[1] - start[1]) > 0.01:
             driver.report(
                 Deviation(
-                    requirement,
-                    section,
-                    f"TCP pose {start} shifted 5 mm along z once the queue reached SetTrf",
-                    f"{after}",
-                    "the queued SetTrf did not take effect when the queue reached it",
+                    requirement=requirement,
+                    expected=f"TCP pose {start} shifted 5 mm along z once the queue reached SetTrf",
+                    observed=f"{after}",
+                    message="the queued SetTrf did not take effect when the queue reached it",
                 )
             )
     finally:
@@ -273,7 +267,7 @@ def queued_setting_waits(driver: Driver, planner: MotionPlanner) -> None:
 
 
 def instantaneous_setting_immediate(driver: Driver, planner: MotionPlanner) -> None:
-    requirement, section = rule(driver.specs, "PROTO-INSTANTANEOUS")
+    requirement = "PROTO-INSTANTANEOUS"
     reply = driver.exchange("GetTimeScaling()").message
     previous = values_of(reply)[0] if reply is not None and reply.code == 2015 and reply.body else "100"
     wanted = "50" if float(previous) != 50 else "60"
@@ -288,11 +282,10 @@ def instantaneous_setting_immediate(driver: Driver, planner: MotionPlanner) -> N
         if not value or abs(value[0] - float(wanted)) > 1e-6:
             driver.report(
                 Deviation(
-                    requirement,
-                    section,
-                    f"time scaling {wanted} at once, although motion is queued and paused",
-                    str(read),
-                    "an instantaneous command waited for the motion queue",
+                    requirement=requirement,
+                    expected=f"time scaling {wanted} at once, although motion is queued and paused",
+                    observed=str(read),
+                    message="an instantaneous command waited for the motion queue",
                 )
             )
     finally:
@@ -301,18 +294,17 @@ def instantaneous_setting_immediate(driver: Driver, planner: MotionPlanner) -> N
 
 
 def no_success_reply(driver: Driver, planner: MotionPlanner) -> None:
-    requirement, section = rule(driver.specs, "PROTO-MOTION-NO-SUCCESS-REPLY")
+    requirement = "PROTO-MOTION-NO-SUCCESS-REPLY"
     exchange = driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joints()) + ")")
     replies = [m for m in exchange.messages if m.code is not None and m.code not in ASYNCHRONOUS_CODES]
     if replies:
         driver.report(
             Deviation(
-                requirement,
-                section,
-                "no reply to an accepted motion command",
-                str(replies[0].message),
-                "a motion command got a non-error reply",
-                exchange.transcript,
+                requirement=requirement,
+                expected="no reply to an accepted motion command",
+                observed=str(replies[0].message),
+                message="a motion command got a non-error reply",
+                transcript=exchange.transcript,
             )
         )
     planner.checkpoint()

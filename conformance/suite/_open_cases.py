@@ -36,10 +36,9 @@ def _monitor_commands(ctx: CaseContext) -> None:
     still_open = not monitor.closed
     driver.report(
         Note(
-            requirement.id,
-            requirement.section,
-            f"{observed}; the connection {'stayed open' if still_open else 'was closed'}",
-            "whether commands sent on port 10001 are processed is not stated (recorded only)",
+            requirement=requirement.id,
+            observed=f"{observed}; the connection {'stayed open' if still_open else 'was closed'}",
+            message="whether commands sent on port 10001 are processed is not stated (recorded only)",
         )
     )
 
@@ -64,10 +63,10 @@ def _argument_numbers(ctx: CaseContext) -> None:
         driver.restore_setting(setter, original)
     driver.report(
         Note(
-            requirement.id,
-            requirement.section,
-            "; ".join(answers),
-            "exponent forms, a leading '+' and more than nine decimals are not documented (recorded only)",
+            requirement=requirement.id,
+            observed="; ".join(answers),
+            message="exponent forms, a leading '+' and more than nine decimals are not documented "
+            "(recorded only)",
         )
     )
 

@@ -137,7 +137,6 @@ def _complete(step: Step, messages: Sequence[ReceivedMessage]) -> bool:
         expectation.any_order,
         "",
         "",
-        "",
     )
     return not findings
 
@@ -214,7 +213,6 @@ def _run_step(
                 messages_of(messages),
                 expectation.any_order,
                 sequence.id,
-                sequence.section,
                 label,
             )
         elif not recovering and not _complete(step, messages):
@@ -225,16 +223,13 @@ def _run_step(
     if step.connection == "closed":
         _judge_closed(driver, sequence, label, start)
     if step.motion == "stopped":
-        driver.judge(
-            sequence_motion_stopped, _joint_samples(driver, observer), sequence.id, sequence.section, label
-        )
+        driver.judge(sequence_motion_stopped, _joint_samples(driver, observer), sequence.id, label)
     if step.status:
         driver.judge(
             status_after_command,
             driver.status_message(),
             dict(step.status),
             sequence.id,
-            sequence.section,
             label,
         )
     for refusal in step.refused:
@@ -243,12 +238,11 @@ def _run_step(
         if exchange.code != refusal.code:
             driver.report(
                 Deviation(
-                    sequence.id,
-                    sequence.section,
-                    f"{text} refused with [{refusal.code}] during {label}",
-                    str(exchange.message) if exchange.message else "no reply",
-                    f"{label}: {text} was not refused as documented",
-                    exchange.transcript,
+                    requirement=sequence.id,
+                    expected=f"{text} refused with [{refusal.code}] during {label}",
+                    observed=str(exchange.message) if exchange.message else "no reply",
+                    message=f"{label}: {text} was not refused as documented",
+                    transcript=exchange.transcript,
                 )
             )
     return start
@@ -278,7 +272,7 @@ def _judge_closed(driver: Driver, sequence: SequenceSpec, label: str, start: Mar
     channel = start[0]
     waited = driver.wait_s(CLOSE_WAIT_S)
     closed = channel is None or channel.closed or channel.closed_by_peer(timeout=waited)
-    driver.judge(sequence_connection_closed, closed, waited, sequence.id, sequence.section, label)
+    driver.judge(sequence_connection_closed, closed, waited, sequence.id, label)
 
 
 def _joint_samples(driver: Driver, observer: _Observer) -> list[list[float]]:
@@ -377,7 +371,6 @@ def _setup_step_failed(
         messages_of(messages),
         True,
         sequence.id,
-        sequence.section,
         label,
     )
     if not driver.ctx.deviations:  # judged complete after all (a late message): go on is not possible
@@ -409,7 +402,6 @@ def _judge_deferred(
             messages_of(observer.observed(item.start, item.port)),
             True,
             sequence.id,
-            sequence.section,
             item.label,
         )
 

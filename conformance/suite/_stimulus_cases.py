@@ -11,7 +11,7 @@ from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING
 
 from conformance.checks import Deviation, Note, payload_conforms, values_of
-from conformance.suite._cases import make_case, rule
+from conformance.suite._cases import make_case
 from conformance.suite._driver import ACTIVATION_WAIT_S, EVENT_WAIT_S, Driver
 from conformance.suite._errors import stimulate
 from conformance.transport import DeadlineExceeded, LinkError, MonitoringChannel, ReceivedMessage
@@ -46,21 +46,21 @@ def activation_refused_under_estop(ctx: CaseContext) -> None:
         if activated or not error:
             driver.report(
                 Deviation(
-                    code.id,
-                    code.section,
-                    "[1013][Activation failed.] to ActivateRobot under an E-Stop; robot not activated",
-                    f"{observed}; as={int(activated)}",
-                    "ActivateRobot did not fail while the E-Stop was pressed (§3.3.3)",
-                    exchange.transcript,
+                    requirement=code.id,
+                    expected="[1013][Activation failed.] to ActivateRobot under an E-Stop; robot not "
+                    "activated",
+                    observed=f"{observed}; as={int(activated)}",
+                    message="ActivateRobot did not fail while the E-Stop was pressed (§3.3.3)",
+                    transcript=exchange.transcript,
                 )
             )
         elif exchange.code != 1013:
             driver.report(
                 Note(
-                    code.id,
-                    code.section,
-                    observed,
-                    "ActivateRobot under an E-Stop was refused with another Table 1 error than [1013]",
+                    requirement=code.id,
+                    observed=observed,
+                    message="ActivateRobot under an E-Stop was refused with another Table 1 error than "
+                    "[1013]",
                 )
             )
     finally:
@@ -85,12 +85,11 @@ def _refused_while(
             if exchange.code != code_number:
                 driver.report(
                     Deviation(
-                        code.id,
-                        code.section,
-                        f"[{code_number}] to {command} while {condition} (Table 1: {code.title})",
-                        str(exchange.message) if exchange.message is not None else "no reply",
-                        f"{command} was not refused with [{code_number}] while {condition}",
-                        exchange.transcript,
+                        requirement=code.id,
+                        expected=f"[{code_number}] to {command} while {condition} (Table 1: {code.title})",
+                        observed=str(exchange.message) if exchange.message is not None else "no reply",
+                        message=f"{command} was not refused with [{code_number}] while {condition}",
+                        transcript=exchange.transcript,
                     )
                 )
             elif exchange.message is not None:
@@ -140,11 +139,10 @@ def _state_case_body(
                 if len(seen) < len(values):
                     driver.report(
                         Deviation(
-                            code.id,
-                            code.section,
-                            f"[{code_number}] on the monitoring port after {stimulus!r} (Table 3)",
-                            " ".join(str(m.message) for m in seen) or "nothing",
-                            f"{stimulus}: no [{code_number}] on the monitoring port",
+                            requirement=code.id,
+                            expected=f"[{code_number}] on the monitoring port after {stimulus!r} (Table 3)",
+                            observed=" ".join(str(m.message) for m in seen) or "nothing",
+                            message=f"{stimulus}: no [{code_number}] on the monitoring port",
                         )
                     )
                     continue
@@ -156,11 +154,10 @@ def _state_case_body(
                     if len(fields) > field and fields[field].strip() != expected:
                         driver.report(
                             Deviation(
-                                code.id,
-                                code.section,
-                                f"[{code_number}] with {code.payload.fields[field]} = {expected}",
-                                str(received.message),
-                                f"{stimulus}: the state reported is not the one caused",
+                                requirement=code.id,
+                                expected=f"[{code_number}] with {code.payload.fields[field]} = {expected}",
+                                observed=str(received.message),
+                                message=f"{stimulus}: the state reported is not the one caused",
                             )
                         )
         finally:
@@ -179,7 +176,7 @@ def upgrade_refuses_connections(ctx: CaseContext) -> None:
     """Table 1 [3002][A firmware upgrade is in progress (connection refused).]: a new control connection
     during an upgrade gets [3002] and is closed (as [3001] is, §3.1.1)."""
     driver = Driver(ctx)
-    requirement, section = rule(driver.specs, "PROTO-CONTROL-UPGRADE-REFUSED")
+    requirement = "PROTO-CONTROL-UPGRADE-REFUSED"
     driver.known_state(activated=None)
     stimulate(driver, "firmware-upgrade 1")
     try:
@@ -196,11 +193,10 @@ def upgrade_refuses_connections(ctx: CaseContext) -> None:
         if first is None or first.code != 3002 or not closed:
             driver.report(
                 Deviation(
-                    requirement,
-                    section,
-                    "[3002] on a control connection during a firmware upgrade, then closed",
-                    f"{first or 'nothing'}; connection {'closed' if closed else 'open'}",
-                    "a control connection during a firmware upgrade was not refused with [3002]",
+                    requirement=requirement,
+                    expected="[3002] on a control connection during a firmware upgrade, then closed",
+                    observed=f"{first or 'nothing'}; connection {'closed' if closed else 'open'}",
+                    message="a control connection during a firmware upgrade was not refused with [3002]",
                 )
             )
     finally:

@@ -200,11 +200,11 @@ class TranscriptRunner:
         where = f"on {step.on} ({self.ports.get(step.on, '?')} port)"
         self.ctx.report(
             Deviation(
-                requirement,
-                requirement_section(self.ctx.specs, requirement, self.transcript.section),
-                f"{step.describe()} {where} within {timeout:g} s",
-                describe_window(window) + (f" ({silence})" if silence is not None else ""),
-                f"transcript {self.transcript.id}: {problem}",
+                requirement=requirement,
+                section=requirement_section(self.ctx.specs, requirement, self.transcript.section),
+                expected=f"{step.describe()} {where} within {timeout:g} s",
+                observed=describe_window(window) + (f" ({silence})" if silence is not None else ""),
+                message=f"transcript {self.transcript.id}: {problem}",
             )
         )
         raise _Failed(problem)

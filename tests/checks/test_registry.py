@@ -64,8 +64,16 @@ def test_a_deviation_on_an_open_rule_becomes_a_note() -> None:
     }
     findings = soften_open(
         [
-            Deviation("PROTO-MAX-LENGTH", "x", "[3003]", "no reply", "m"),
-            Deviation("PROTO-BANNER", "x", "[3000]", "nothing", "m"),
+            Deviation(
+                requirement="PROTO-MAX-LENGTH",
+                section="x",
+                expected="[3003]",
+                observed="no reply",
+                message="m",
+            ),
+            Deviation(
+                requirement="PROTO-BANNER", section="x", expected="[3000]", observed="nothing", message="m"
+            ),
         ],
         requirements,
     )

@@ -176,14 +176,12 @@ def test_error_mode_left_open_by_the_manual_is_a_note() -> None:
 
 def test_the_same_reply_to_a_variant_passes() -> None:
     ref = message("[2007][0,0,0,0,0,1,1]")
-    assert equivalent_reply("PROTO-SILENT-PREFIX", "3.1.3", "-GetStatusRobot", ref, ref) == []
+    assert equivalent_reply("PROTO-SILENT-PREFIX", "-GetStatusRobot", ref, ref) == []
 
 
 def test_a_different_reply_to_a_variant_is_a_deviation() -> None:
     ref = message("[2007][0,0,0,0,0,1,1]")
-    (finding,) = equivalent_reply(
-        "PROTO-SILENT-PREFIX", "3.1.3", "-GetStatusRobot", ref, message("[1001][x]")
-    )
+    (finding,) = equivalent_reply("PROTO-SILENT-PREFIX", "-GetStatusRobot", ref, message("[1001][x]"))
     assert finding.requirement == "PROTO-SILENT-PREFIX"
 
 

@@ -117,7 +117,7 @@ def test_a_3031_on_the_control_port_is_a_deviation_since_it_lives_in_the_etherne
 def test_a_silent_command_refused_as_unknown_is_a_deviation_on_the_must_rule() -> None:
     reference = message("[2007][1,1,0,0,0,1,1]")
     (finding,) = variant_handled(
-        "PROTO-SILENT-PREFIX", "3.1.3", "-GetStatusRobot()", reference, message("[1001][Unknown]")
+        "PROTO-SILENT-PREFIX", "-GetStatusRobot()", reference, message("[1001][Unknown]")
     )
     assert isinstance(finding, Deviation)
     assert finding.requirement == "PROTO-SILENT-PREFIX"
@@ -125,8 +125,8 @@ def test_a_silent_command_refused_as_unknown_is_a_deviation_on_the_must_rule() -
 
 def test_a_silent_command_with_another_reply_shape_is_still_handled() -> None:
     reference = message("[2007][1,1,0,0,0,1,1]")
-    assert variant_handled("PROTO-SILENT-PREFIX", "3.1.3", "-GetStatusRobot()", reference, None) == []
-    assert variant_handled("PROTO-SILENT-PREFIX", "3.1.3", "x", reference, message("[2007][1,1]")) == []
+    assert variant_handled("PROTO-SILENT-PREFIX", "-GetStatusRobot()", reference, None) == []
+    assert variant_handled("PROTO-SILENT-PREFIX", "x", reference, message("[2007][1,1]")) == []
 
 
 def test_the_same_replies_and_crlf_are_open_rules_and_their_must_parents_stay_must(specs: SpecSet) -> None:

@@ -38,66 +38,66 @@ def cycles(count: int, period_us: int = 15000, start: int = 1_000_000) -> list[R
 
 def test_a_status_with_the_expected_fields_passes() -> None:
     status = message("[2007][1,1,0,0,0,1,1]")
-    assert status_after_command(status, {"as": 1, "es": 0, "hs": None}, "CMD-ActivateRobot", "RC", "x") == []
+    assert status_after_command(status, {"as": 1, "es": 0, "hs": None}, "CMD-ActivateRobot", "x") == []
 
 
 def test_a_status_with_a_wrong_field_is_a_deviation() -> None:
     status = message("[2007][0,0,0,0,0,1,1]")
-    (finding,) = status_after_command(status, {"as": 1}, "CMD-ActivateRobot", "RC", "ActivateRobot")
+    (finding,) = status_after_command(status, {"as": 1}, "CMD-ActivateRobot", "ActivateRobot")
     assert isinstance(finding, Deviation)
     assert "as=0" in finding.observed
 
 
 def test_a_status_with_a_missing_field_is_a_deviation() -> None:
-    (finding,) = status_after_command(message("[2007][1,1,0,0,0,1]"), {"as": 1}, "R", "S", "x")
+    (finding,) = status_after_command(message("[2007][1,1,0,0,0,1]"), {"as": 1}, "R", "x")
     assert "not 7 integers" in finding.message
 
 
 def test_no_status_at_all_is_a_deviation() -> None:
-    assert len(status_after_command(None, {"as": 1}, "R", "S", "x")) == 1
+    assert len(status_after_command(None, {"as": 1}, "R", "x")) == 1
 
 
 def test_a_status_change_announced_on_monitoring_passes() -> None:
     stream = [message("[2007][0,0,0,0,0,1,1]"), message("[2007][1,1,0,0,0,1,1]")]
-    assert status_change_announced(stream, {"as": 1}, "MON-STATE-ON-CHANGE", "3.2.3", "ActivateRobot") == []
+    assert status_change_announced(stream, {"as": 1}, "MON-STATE-ON-CHANGE", "ActivateRobot") == []
 
 
 def test_a_status_change_not_announced_is_a_deviation() -> None:
     stream = [message("[2007][0,0,0,0,0,1,1]")]
-    (finding,) = status_change_announced(stream, {"as": 1}, "MON-STATE-ON-CHANGE", "3.2.3", "ActivateRobot")
+    (finding,) = status_change_announced(stream, {"as": 1}, "MON-STATE-ON-CHANGE", "ActivateRobot")
     assert finding.requirement == "MON-STATE-ON-CHANGE"
 
 
 def test_a_mean_period_equal_to_the_interval_passes() -> None:
     stamps = cycle_timestamps(cycles(20))
-    assert monitoring_period_conformance(stamps, 0.015, "MON-INTERVAL", "3.2.3") == []
+    assert monitoring_period_conformance(stamps, 0.015, "MON-INTERVAL") == []
 
 
 def test_a_doubled_period_is_a_deviation() -> None:
     stamps = cycle_timestamps(cycles(20, period_us=30000))
-    (finding,) = monitoring_period_conformance(stamps, 0.015, "MON-INTERVAL", "3.2.3")
+    (finding,) = monitoring_period_conformance(stamps, 0.015, "MON-INTERVAL")
     assert isinstance(finding, Deviation)
 
 
 def test_arrival_times_at_the_wrong_rate_are_a_deviation() -> None:
     stamps = cycle_timestamps(cycles(20))
     arrivals = [index * 0.05 for index in range(20)]
-    (finding,) = monitoring_period_conformance(stamps, 0.015, "MON-INTERVAL", "3.2.3", arrival_times=arrivals)
+    (finding,) = monitoring_period_conformance(stamps, 0.015, "MON-INTERVAL", arrival_times=arrivals)
     assert "arrive" in finding.message
 
 
 def test_too_few_cycles_are_a_deviation() -> None:
-    assert len(monitoring_period_conformance([1, 2], 0.015, "MON-INTERVAL", "3.2.3")) == 1
+    assert len(monitoring_period_conformance([1, 2], 0.015, "MON-INTERVAL")) == 1
 
 
 def test_cycles_with_exactly_the_expected_codes_pass() -> None:
-    findings = periodic_set_conformance(cycles(5), {2026, 2027, 2228}, CODES, "MON-DEFAULT-PERIODIC", "3.2.3")
+    findings = periodic_set_conformance(cycles(5), {2026, 2027, 2228}, CODES, "MON-DEFAULT-PERIODIC")
     assert findings == []
 
 
 def test_a_missing_periodic_code_is_a_deviation() -> None:
     stream = [m for m in cycles(5) if m.code != 2027]
-    findings = periodic_set_conformance(stream, {2026, 2027, 2228}, CODES, "MON-DEFAULT-PERIODIC", "3.2.3")
+    findings = periodic_set_conformance(stream, {2026, 2027, 2228}, CODES, "MON-DEFAULT-PERIODIC")
     assert [f.requirement for f in findings] == ["MON-DEFAULT-PERIODIC"]
     assert "[2027]" in findings[0].observed
 
@@ -106,19 +106,19 @@ def test_a_periodic_code_not_enabled_is_a_deviation() -> None:
     stream = cycles(5)
     stream.insert(1, message("[2200][1000000,0,0,0,0]"))
     stream.insert(7, message("[2200][1015000,0,0,0,0]"))
-    findings = periodic_set_conformance(stream, {2026, 2027, 2228}, CODES, "MON-REALTIME-REPLACE", "R")
+    findings = periodic_set_conformance(stream, {2026, 2027, 2228}, CODES, "MON-REALTIME-REPLACE")
     assert [type(f) for f in findings] == [Deviation]
 
 
 def test_an_open_periodic_code_is_reported_as_a_note() -> None:
     findings = periodic_set_conformance(
-        cycles(5), {2026, 2027}, CODES, "MON-DEFAULT-PERIODIC", "3.2.3", open_codes={2228}
+        cycles(5), {2026, 2027}, CODES, "MON-DEFAULT-PERIODIC", open_codes={2228}
     )
     assert [type(f) for f in findings] == [Note]
 
 
 def test_no_complete_cycle_is_a_deviation() -> None:
-    assert len(periodic_set_conformance(cycles(1), {2026}, CODES, "MON-DEFAULT-PERIODIC", "3.2.3")) == 1
+    assert len(periodic_set_conformance(cycles(1), {2026}, CODES, "MON-DEFAULT-PERIODIC")) == 1
 
 
 def test_2230_after_the_data_of_its_cycle_passes() -> None:
@@ -156,11 +156,11 @@ def test_a_repeated_end_of_cycle_timestamp_is_a_deviation() -> None:
 
 
 def test_the_exact_enabled_set_reported_passes() -> None:
-    assert enabled_set_reported(message("[2117][2201]"), {2201}, "MON-REALTIME-REPLACE", "RC") == []
+    assert enabled_set_reported(message("[2117][2201]"), {2201}, "MON-REALTIME-REPLACE") == []
 
 
 def test_a_cumulative_enabled_set_is_a_deviation() -> None:
-    (finding,) = enabled_set_reported(message("[2117][2200,2201]"), {2201}, "MON-REALTIME-REPLACE", "RC")
+    (finding,) = enabled_set_reported(message("[2117][2200,2201]"), {2201}, "MON-REALTIME-REPLACE")
     assert finding.requirement == "MON-REALTIME-REPLACE"
 
 
@@ -207,13 +207,11 @@ def test_end_of_movement_while_disabled_is_a_deviation() -> None:
 
 def test_a_position_within_tolerance_passes() -> None:
     reply = message("[2200][100,10.0001,0,-5,0]")
-    assert position_reached(reply, [10, 0, -5, 0], 0.01, "CMD-MoveJoints", "MC") == []
+    assert position_reached(reply, [10, 0, -5, 0], 0.01, "CMD-MoveJoints") == []
 
 
 def test_a_position_off_target_is_a_deviation() -> None:
-    (finding,) = position_reached(
-        message("[2200][100,9,0,-5,0]"), [10, 0, -5, 0], 0.01, "CMD-MoveJoints", "MC"
-    )
+    (finding,) = position_reached(message("[2200][100,9,0,-5,0]"), [10, 0, -5, 0], 0.01, "CMD-MoveJoints")
     assert isinstance(finding, Deviation)
 
 
@@ -222,31 +220,31 @@ ESTOP = [ExpectedMessage(3070, ("1",)), ExpectedMessage(2044), ExpectedMessage(2
 
 def test_expected_messages_in_any_order_pass() -> None:
     observed = [message("[2004][Motors deactivated.]"), message("[3070][1]"), message("[2044][cleared]")]
-    assert sequence_step_conformance(ESTOP, observed, True, "SEQ-ESTOP", "3.3.3", "estop 1") == []
+    assert sequence_step_conformance(ESTOP, observed, True, "SEQ-ESTOP", "estop 1") == []
 
 
 def test_a_missing_sequence_message_is_a_deviation() -> None:
     observed = [message("[3070][1]"), message("[2044][cleared]")]
-    (finding,) = sequence_step_conformance(ESTOP, observed, True, "SEQ-ESTOP", "3.3.3", "estop 1")
+    (finding,) = sequence_step_conformance(ESTOP, observed, True, "SEQ-ESTOP", "estop 1")
     assert finding.requirement == "SEQ-ESTOP"
     assert "[2004]" in finding.message
 
 
 def test_a_wrong_payload_in_a_sequence_is_a_deviation() -> None:
     observed = [message("[3070][2]"), message("[2044][x]"), message("[2004][x]")]
-    assert len(sequence_step_conformance(ESTOP, observed, True, "SEQ-ESTOP", "3.3.3", "estop 1")) == 1
+    assert len(sequence_step_conformance(ESTOP, observed, True, "SEQ-ESTOP", "estop 1")) == 1
 
 
 def test_messages_out_of_the_required_order_are_a_deviation() -> None:
     steps = [ExpectedMessage(3070, ("2",)), ExpectedMessage(3070, ("0",))]
     observed = [message("[3070][0]"), message("[3070][2]")]
-    assert len(sequence_step_conformance(steps, observed, False, "SEQ-ESTOP", "3.3.3", "reset")) == 1
-    assert sequence_step_conformance(steps, observed[::-1], False, "SEQ-ESTOP", "3.3.3", "reset") == []
+    assert len(sequence_step_conformance(steps, observed, False, "SEQ-ESTOP", "reset")) == 1
+    assert sequence_step_conformance(steps, observed[::-1], False, "SEQ-ESTOP", "reset") == []
 
 
 def test_an_alternate_code_and_a_missing_optional_message_are_notes() -> None:
     steps = [ExpectedMessage(3086, ("1",), alternates=(3081,)), ExpectedMessage(2004, optional=True)]
-    findings = sequence_step_conformance(steps, [message("[3081][1]")], True, "SEQ-DROP", "3.3.6", "drop")
+    findings = sequence_step_conformance(steps, [message("[3081][1]")], True, "SEQ-DROP", "drop")
     assert [type(f) for f in findings] == [Note, Note]
 
 

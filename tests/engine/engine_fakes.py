@@ -208,7 +208,14 @@ def status_deviates(ctx: CaseContext) -> None:
 
 def status_note(ctx: CaseContext) -> None:
     ctx.control.request("GetStatusRobot()", [2007], timeout=ctx.timeout(5))
-    ctx.report(Note("PROTO-X", "3.1.2", "commands on 10001 ignored", "the manual leaves it open"))
+    ctx.report(
+        Note(
+            requirement="PROTO-X",
+            section="3.1.2",
+            observed="commands on 10001 ignored",
+            message="the manual leaves it open",
+        )
+    )
 
 
 def moves_without_asking(ctx: CaseContext) -> None:

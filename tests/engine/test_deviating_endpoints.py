@@ -93,7 +93,13 @@ def test_a_setup_the_endpoint_breaks_is_reported_once_and_blocks_later_cases_at_
         attempts.append(ctx.case_id)
         ctx.report_once(
             "setup-failed:activated",
-            Deviation("CMD-ActivateRobot", "RC › ActivateRobot", "[2000]", "[2001]", "did not activate"),
+            Deviation(
+                requirement="CMD-ActivateRobot",
+                section="RC › ActivateRobot",
+                expected="[2000]",
+                observed="[2001]",
+                message="did not activate",
+            ),
         )
         ctx.block("activated", "CMD-ActivateRobot", "ActivateRobot() answered [2001]; as=0")
 
@@ -153,9 +159,23 @@ def test_a_bound_of_zero_seconds_is_a_usage_error(tmp_path: Path, capsys: Any) -
 
 def test_findings_of_one_rule_on_one_message_kind_are_merged_with_a_count_and_the_last_example() -> None:
     findings = [
-        Deviation("MON-X", "3.1.2", "[2026] with 4 fields", f"[2026][{n},1,2]", "field missing")
+        Deviation(
+            requirement="MON-X",
+            section="3.1.2",
+            expected="[2026] with 4 fields",
+            observed=f"[2026][{n},1,2]",
+            message="field missing",
+        )
         for n in range(687)
-    ] + [Deviation("MON-X", "3.1.2", "[2027] with 4 fields", "[2027][1,2]", "field missing")]
+    ] + [
+        Deviation(
+            requirement="MON-X",
+            section="3.1.2",
+            expected="[2027] with 4 fields",
+            observed="[2027][1,2]",
+            message="field missing",
+        )
+    ]
     merged = merge_findings(findings)
     assert len(merged) == 2
     first, other = merged
@@ -168,7 +188,15 @@ def test_the_merged_count_reaches_report_json(tmp_path: Path) -> None:
     def repeats(ctx: CaseContext) -> None:
         ctx.control.request("GetStatusRobot()", [2007], timeout=ctx.timeout(5))
         for n in range(50):
-            ctx.report(Deviation("CODE-2007", "3.2.2", "7 fields", f"[2007][{n}]", "short status"))
+            ctx.report(
+                Deviation(
+                    requirement="CODE-2007",
+                    section="3.2.2",
+                    expected="7 fields",
+                    observed=f"[2007][{n}]",
+                    message="short status",
+                )
+            )
 
     with FakeEndpoint() as endpoint:
         run_main(_target(endpoint, tmp_path), specs=fake_specs(), collect=CaseSet([case("R-1", repeats)]))

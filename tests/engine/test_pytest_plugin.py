@@ -50,7 +50,11 @@ from engine_fakes import case
 
 def needs_activation(ctx):
     ctx.check_blocked("activated")
-    ctx.report(Deviation("CMD-ActivateRobot", "RC", "[2000]", "[2001]", "did not activate"))
+    ctx.report(
+        Deviation(
+            requirement="CMD-ActivateRobot", expected="[2000]", observed="[2001]", message="did not activate"
+        )
+    )
     ctx.block("activated", "CMD-ActivateRobot", "ActivateRobot() answered [2001]")
 
 
