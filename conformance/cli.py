@@ -81,6 +81,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="joint velocity of suite motion, %% (default 10 on a real target, 100 on the bundled emulator)",
     )
     run.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
+    # Check selection (see `meca-conformance checks`): names or globs, comma-separated.
+    run.add_argument("--checks", default=None, metavar="NAME,…", help="apply only these checks")
+    run.add_argument("--exclude-checks", default=None, metavar="NAME,…", help="leave these checks out")
 
     emulate = sub.add_parser("emulate", help="serve the reference MCS500 emulator")
     emulate.add_argument("--host", default="127.0.0.1")
@@ -138,6 +141,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     analyze.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
 
+    listing = sub.add_parser("checks", help="list every registered check, what it judges and enforces")
+    listing.add_argument("--json", action="store_true", help="print the listing as JSON")
+    listing.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
+
     spec = sub.add_parser("spec", help="lint the YAML specs or print their coverage")
     spec_sub = spec.add_subparsers(dest="spec_command", parser_class=_Parser)
     for name, text in (("lint", "validate specs/ (schemas and cross-checks)"), ("coverage", "counts")):
@@ -162,8 +169,14 @@ def main(argv: Sequence[str] | None = None) -> int:
 
             specs_dir = args.specs if args.specs is not None else spec_module.default_specs_dir()
             if args.spec_command == "lint":
-                return spec_module.lint_main(specs_dir)
+                from conformance.checks import enforcement_problems
+
+                return spec_module.lint_main(specs_dir, extra_rules=(enforcement_problems,))
             return spec_module.coverage_main(specs_dir)
+        if args.command == "checks":
+            from conformance.checks import checks_main
+
+            return checks_main(args.specs, as_json=args.json)
         if args.command == "emulate":
             from conformance import emulator
 

@@ -20,6 +20,7 @@ from typing import Any
 
 import pytest
 
+from conformance.checks import UnknownCheck, check_names
 from conformance.engine import (
     Baseline,
     BaselineError,
@@ -76,6 +77,9 @@ def pytest_addoption(parser: pytest.Parser) -> None:
         help="also write report.json, junit.xml, pcap",
     )
     group.addoption("--conformance-specs", default=None, metavar="DIR", help="spec directory")
+    # Check selection, as `meca-conformance run --checks / --exclude-checks`.
+    group.addoption("--conformance-checks", default=None, metavar="NAME,…", help="apply only these checks")
+    group.addoption("--conformance-exclude-checks", default=None, metavar="NAME,…", help="leave checks out")
     group.addoption(
         "--conformance-suite",
         default=SUITE_PACKAGE,
@@ -100,6 +104,11 @@ def pytest_configure(config: pytest.Config) -> None:
     bound = config.getoption("conformance_max_duration")
     if bound is not None and not bound > 0:
         raise pytest.UsageError(f"--conformance-max-duration: must be more than 0 s, not {bound:g}")
+    for option in ("conformance_checks", "conformance_exclude_checks"):
+        try:
+            check_names(config.getoption(option))
+        except UnknownCheck as error:
+            raise pytest.UsageError(f"--{option.replace('_', '-')}: {error}") from None
     baseline_path = config.getoption("conformance_baseline")
     if baseline_path:
         try:
@@ -253,6 +262,8 @@ class _PluginState:
             # validated in pytest_configure: cannot raise here
             velocity_percent=velocity_percent(self.config.getoption("conformance_velocity"), target.emulated),
             max_duration_s=self.config.getoption("conformance_max_duration"),
+            checks=check_names(self.config.getoption("conformance_checks")),
+            exclude_checks=check_names(self.config.getoption("conformance_exclude_checks")),
         )
         runner = Runner(
             specs=self.specs,

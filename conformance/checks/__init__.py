@@ -5,7 +5,20 @@ offline with the same verdicts (architecture.md). ``registered_checks()`` lists 
 property each verifies; ``select_checks`` picks some by name or glob.
 """
 
+from conformance.checks._client import (
+    client_command_conforms,
+    client_command_terminated,
+    client_session_conforms,
+)
+from conformance.checks._enforcement import (
+    ENFORCEMENT_RULE,
+    RECORDED_GAPS,
+    SPEC_KEYS,
+    constraints_of,
+    enforcement_problems,
+)
 from conformance.checks._findings import Deviation, Finding, Note, locate, merge_findings
+from conformance.checks._listing import checks_lines, checks_listing, checks_main
 from conformance.checks._messages import (
     message_framing,
     message_grammar,
@@ -33,6 +46,7 @@ from conformance.checks._observed import (
     observe_stream,
     port_name,
 )
+from conformance.checks._profile import joint_positions_within_limits
 from conformance.checks._registry import (
     Check,
     UnknownCheck,
@@ -46,6 +60,7 @@ from conformance.checks._registry import (
 from conformance.checks._replies import (
     alternate_codes,
     banner_received,
+    command_answered,
     equivalent_reply,
     error_mode_entered,
     generic_codes,
@@ -53,8 +68,11 @@ from conformance.checks._replies import (
     is_for_mcs500,
     overlong_command_rejected,
     precondition_refusal,
+    refused_during_step,
     refused_in_error_mode,
+    replies_for_arguments,
     reply_code_documented,
+    reply_for_argument,
     second_control_connection_refused,
     syntax_error_rejected,
     unknown_command_rejected,
@@ -78,8 +96,11 @@ from conformance.checks._values import first_int, floats_of, timestamp_of, value
 
 __all__ = [
     "CONTROL",
+    "ENFORCEMENT_RULE",
     "MONITORING",
     "PROTOCOL_RULES",
+    "RECORDED_GAPS",
+    "SPEC_KEYS",
     "STATUS_FIELDS",
     "Check",
     "Deviation",
@@ -97,9 +118,18 @@ __all__ = [
     "check_names",
     "check_selection",
     "checkpoint_reported",
+    "checks_lines",
+    "checks_listing",
+    "checks_main",
+    "client_command_conforms",
+    "client_command_terminated",
+    "client_session_conforms",
+    "command_answered",
+    "constraints_of",
     "cycle_timestamps",
     "enabled_set_reported",
     "end_of_cycle_last",
+    "enforcement_problems",
     "eob_eom_conformance",
     "equivalent_reply",
     "error_mode_entered",
@@ -108,6 +138,7 @@ __all__ = [
     "generic_codes",
     "invalid_argument_rejected",
     "is_for_mcs500",
+    "joint_positions_within_limits",
     "locate",
     "merge_findings",
     "message_framing",
@@ -123,9 +154,12 @@ __all__ = [
     "port_name",
     "position_reached",
     "precondition_refusal",
+    "refused_during_step",
     "refused_in_error_mode",
     "registered_checks",
+    "replies_for_arguments",
     "reply_code_documented",
+    "reply_for_argument",
     "second_control_connection_refused",
     "select_checks",
     "sent_on_documented_port",

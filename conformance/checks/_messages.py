@@ -83,7 +83,7 @@ def message_grammar(observed: Observed, transcript: tuple[TranscriptEntry, ...] 
     return findings
 
 
-@check(judges=("PROTO-MESSAGE-NUL",))
+@check(judges=("PROTO-MESSAGE-NUL",), enforces=("protocol.framing@robot",))
 def message_framing(stream: bytes, port: str, transcript: tuple[TranscriptEntry, ...] = ()) -> list[Finding]:
     """The robot ends every message with a single NUL: no end-line terminators, no empty frames.
 
@@ -175,7 +175,8 @@ def no_blanks_on_monitoring_port(
 
 
 @check(
-    judges=("CODE-*", "PROTO-NUMBER-FORMAT"), enforces=("codes.payload@control", "codes.payload@monitoring")
+    judges=("CODE-*", "PROTO-NUMBER-FORMAT"),
+    enforces=("codes.payload@control", "codes.payload@monitoring", "protocol.number_format"),
 )
 def payload_conforms(
     message: RobotMessage,

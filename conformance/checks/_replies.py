@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import re
-from collections.abc import Collection, Mapping
+from collections.abc import Collection, Mapping, Sequence
 from typing import TYPE_CHECKING
 
 from conformance.checks._findings import Deviation, Finding, Note
@@ -506,7 +506,15 @@ def second_control_connection_refused(
     return findings
 
 
-@check(judges=("PROTO-BANNER*",), enforces=("robots.banner@control", "robots.banner@monitoring"))
+@check(
+    judges=("PROTO-BANNER*",),
+    enforces=(
+        "robots.banner@control",
+        "robots.banner@monitoring",
+        "protocol.ports@control",
+        "protocol.ports@monitoring",
+    ),
+)
 def banner_received(
     requirement: str,
     section: str,
@@ -617,3 +625,94 @@ def _status_field(status: RobotMessage | None, index: int) -> int | None:
         return int(values[index])
     except ValueError:
         return None
+
+
+def replies_for_arguments(command: CommandSpec, args: Sequence[str]) -> frozenset[int] | None:
+    """The replies ``replies_by_arg`` gives for ``args`` (None: the command's reply does not depend on
+    them, or no argument sent has an entry)."""
+    for index, arg in enumerate(command.args):
+        mapping = command.replies_by_arg.get(arg.name)
+        if mapping is not None and index < len(args):
+            codes = mapping.get(str(args[index]).strip())
+            if codes is not None:
+                return frozenset(codes)
+    return None
+
+
+@check(judges=("CMD-*",), enforces=("commands.replies_by_arg@reply",))
+def reply_for_argument(
+    command: CommandSpec,
+    args: Sequence[str],
+    reply: RobotMessage,
+    codes: Mapping[int, CodeSpec],
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """A command whose reply depends on an argument's value gets the reply of the value it was sent with.
+
+    commands.yaml ``replies_by_arg`` (e.g. RC › SetEob: "[2054][End of block is enabled.]" for 1, "[2055]
+    … disabled." for 0). A refusal (a Table 1 error, or a code outside the tables) is not a reply to
+    judge here: ``reply_code_documented`` judges it.
+    """
+    wanted = replies_for_arguments(command, args)
+    spec = codes.get(reply.code)
+    if wanted is None or reply.code in wanted or spec is None or "error" in spec.tables:
+        return []
+    sent = f"{command.name}({','.join(args)})"
+    return [
+        Deviation(
+            requirement=command.id,
+            expected=f"[{'] or ['.join(str(code) for code in sorted(wanted))}] for {sent}",
+            observed=str(reply),
+            message=f"{command.name} answered with the reply of another argument value",
+            transcript=transcript,
+        )
+    ]
+
+
+@check(judges=("CMD-*",), enforces=("commands.replies@reply",))
+def command_answered(
+    command: CommandSpec,
+    reply: RobotMessage | None,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """An instantaneous command with documented replies is answered before the barrier after it.
+
+    §3.1.4 and §3.2.2: an instantaneous command is executed at once and answered by its response code;
+    a queued (motion) command has no success reply (PROTO-MOTION-NO-SUCCESS-REPLY). Where the page
+    prints no reply (``replies`` open, ERRATA-R-1) silence is recorded as a note.
+    """
+    if (
+        reply is not None
+        or not command.replies
+        or command.execution == "queued"
+        or command.category == "motion"
+    ):
+        return []
+    if "replies" in command.open_keys:
+        return [Note(requirement=command.id, observed="no reply", message=f"{command.name} was not answered")]
+    return [
+        Deviation(
+            requirement=command.id,
+            expected=f"a reply among {sorted(command.replies)}",
+            observed="no reply before the barrier",
+            message=f"{command.name} was not answered",
+            transcript=transcript,
+        )
+    ]
+
+
+@check(judges=("SEQ-*",), enforces=("safety.refused@step",))
+def refused_during_step(
+    requirement: str,
+    step: str,
+    sent: str,
+    code: int,
+    reply: RobotMessage | None,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """While a sequence step's condition holds, each command the step names is refused with its code.
+
+    safety.yaml ``refused``, e.g. §3.3.1: in error mode the robot "responds with the message [1011][The
+    robot is in error.] until it receives a ResetError command".
+    """
+    return _refused_with(requirement, sent, reply, {code}, f"{step}: a command the step refuses", transcript)

@@ -72,7 +72,19 @@ def _options(args: argparse.Namespace, emulated: bool) -> RunOptions:
         velocity_percent=velocity,
         dry_run=bool(getattr(args, "dry_run", False)),
         max_duration_s=_max_duration(getattr(args, "max_duration", None)),
+        checks=_check_names(args, "checks"),
+        exclude_checks=_check_names(args, "exclude_checks"),
     )
+
+
+def _check_names(args: argparse.Namespace, option: str) -> tuple[str, ...]:
+    """``--checks`` / ``--exclude-checks NAME,…``: every name a registered check (or glob), else exit 2."""
+    from conformance.checks import UnknownCheck, check_names
+
+    try:
+        return check_names(getattr(args, option, None))
+    except UnknownCheck as error:
+        raise UsageError(f"--{option.replace('_', '-')}: {error}") from None
 
 
 def _max_duration(value: object) -> float | None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import sys
 from collections import Counter
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import TextIO
 
@@ -31,12 +32,22 @@ def _print_problems(inspection: Inspection, out: TextIO) -> None:
         print(_problem_line(inspection.specs_dir, problem), file=out)
 
 
-def lint_main(specs_dir: Path, out: TextIO | None = None) -> int:
+#: A lint rule stated outside this package, run on specs that loaded (the checks' "no constraint
+#: without a check" rule: the spec loader cannot import the checks, the command line passes it in).
+ExtraRule = Callable[[SpecSet], Iterable[Problem]]
+
+
+def lint_main(specs_dir: Path, out: TextIO | None = None, extra_rules: Sequence[ExtraRule] = ()) -> int:
     """Validate ``specs_dir``: ``ok: N files, M requirements`` and 0, or one line per problem and 1."""
     stream = out if out is not None else sys.stdout
     inspection = inspect_specs(specs_dir)
     if inspection.problems or inspection.specs is None:
         _print_problems(inspection, stream)
+        return EXIT_PROBLEMS
+    extra = [problem for rule in extra_rules for problem in rule(inspection.specs)]
+    if extra:
+        for problem in extra:
+            print(_problem_line(inspection.specs_dir, problem), file=stream)
         return EXIT_PROBLEMS
     requirements = len(inspection.specs.requirements)
     print(f"ok: {len(inspection.files)} files, {requirements} requirements", file=stream)

@@ -11,11 +11,13 @@ from typing import TYPE_CHECKING
 from conformance.checks import (
     Deviation,
     Note,
+    command_answered,
     invalid_argument_rejected,
     is_for_mcs500,
     precondition_refusal,
     refused_in_error_mode,
     reply_code_documented,
+    reply_for_argument,
     status_after_command,
     values_of,
 )
@@ -249,51 +251,17 @@ def _read_back(driver: Driver, command: CommandSpec, args: Sequence[str]) -> lis
         driver.exchange(f"SetJointLimitsCfg({previous})")
 
 
-def _replies_by_arg(specs: SpecSet, command: CommandSpec, args: Sequence[str]) -> set[int] | None:
-    table = command.replies_by_arg
-    for index, arg in enumerate(command.args):
-        mapping = table.get(arg.name)
-        if mapping is not None and index < len(args):
-            codes = mapping.get(str(args[index]).strip())
-            if codes is not None:
-                return set(codes)
-    return None
-
-
 def _judge_reply(driver: Driver, command: CommandSpec, exchange: Exchange, args: Sequence[str]) -> bool:
     """Judge the reply of an accepted command; True when it was a success (not a refusal)."""
     specs = driver.specs
     message = exchange.message
     if message is None:
-        if command.replies and not _queued(command):
-            finding = Deviation(
-                requirement=command.id,
-                expected=f"a reply among {sorted(command.replies)}",
-                observed="no reply before the barrier",
-                message=f"{command.name} was not answered",
-                transcript=exchange.transcript,
-            )
-            if "replies" in command.open_keys:
-                driver.report(Note(requirement=command.id, observed="no reply", message=finding.message))
-            else:
-                driver.report(finding)
+        driver.judge(command_answered, command, None, exchange.transcript)
         return True
     driver.exercise(f"CODE-{message.code}")
     driver.judge(reply_code_documented, command, message, specs.codes, exchange.transcript)
-    refused = _is_refusal(specs, message.code)
-    by_arg = _replies_by_arg(specs, command, args)
-    if not refused and by_arg is not None and message.code not in by_arg:
-        driver.report(
-            Deviation(
-                requirement=command.id,
-                expected=f"[{'] or ['.join(str(c) for c in sorted(by_arg))}] for "
-                f"{invocation(command.name, args)}",
-                observed=str(message),
-                message=f"{command.name} answered with the reply of another argument value",
-                transcript=exchange.transcript,
-            )
-        )
-    return not refused
+    driver.judge(reply_for_argument, command, args, message, specs.codes, exchange.transcript)
+    return not _is_refusal(specs, message.code)
 
 
 def accepted_case(specs: SpecSet, command: CommandSpec) -> Case:

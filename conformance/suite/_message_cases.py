@@ -9,12 +9,12 @@ Repeated findings of one kind (same check, requirement and code) are reported on
 from __future__ import annotations
 
 from collections.abc import Iterable
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
-    Deviation,
     Finding,
-    Note,
+    joint_positions_within_limits,
     message_framing,
     message_grammar,
     no_blanks_on_monitoring_port,
@@ -96,24 +96,7 @@ class _Summary:
         for key, finding in self.first.items():
             count = self.count[key]
             suffix = f" ({count} messages)" if count > 1 else ""
-            if isinstance(finding, Deviation):
-                result.append(
-                    Deviation(
-                        requirement=finding.requirement,
-                        expected=finding.expected,
-                        observed=finding.observed,
-                        message=finding.message + suffix,
-                        transcript=finding.transcript,
-                    )
-                )
-            else:
-                result.append(
-                    Note(
-                        requirement=finding.requirement,
-                        observed=finding.observed,
-                        message=finding.message + suffix,
-                    )
-                )
+            result.append(replace(finding, message=finding.message + suffix))
         return result
 
 
@@ -146,6 +129,11 @@ def judge_transcript(driver: Driver, entries: Iterable[TranscriptEntry]) -> set[
             spec = specs.codes.get(code)
             if spec is not None:
                 summary.add("payload_conforms", code, payload_conforms(observed.message, spec))
+                summary.add(
+                    "joint_positions_within_limits",
+                    code,
+                    joint_positions_within_limits(observed.message, spec, specs.robot.joints),
+                )
     by_check: dict[str, list[Finding]] = {}
     for (check, _requirement, _code), finding in zip(summary.first, summary.findings(), strict=True):
         by_check.setdefault(check, []).append(finding)

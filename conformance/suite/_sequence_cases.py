@@ -16,8 +16,8 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, NoReturn
 
 from conformance.checks import (
-    Deviation,
     messages_of,
+    refused_during_step,
     sequence_connection_closed,
     sequence_motion_stopped,
     sequence_step_conformance,
@@ -235,16 +235,9 @@ def _run_step(
     for refusal in step.refused:
         text = refusal.send if "(" in refusal.send else f"{refusal.send}()"
         exchange = driver.exchange(text)
-        if exchange.code != refusal.code:
-            driver.report(
-                Deviation(
-                    requirement=sequence.id,
-                    expected=f"{text} refused with [{refusal.code}] during {label}",
-                    observed=str(exchange.message) if exchange.message else "no reply",
-                    message=f"{label}: {text} was not refused as documented",
-                    transcript=exchange.transcript,
-                )
-            )
+        driver.judge(
+            refused_during_step, sequence.id, label, text, refusal.code, exchange.message, exchange.transcript
+        )
     return start
 
 
