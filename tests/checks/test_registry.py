@@ -98,3 +98,63 @@ def test_every_registered_check_is_shown_failing_by_a_test_of_its_own() -> None:
     )
     untested = [name for name in registered_checks() if f"{name}(" not in text]
     assert untested == []
+
+
+def test_every_check_names_the_requirements_it_judges() -> None:
+    from conformance.spec import load_specs
+
+    specs = load_specs()
+    for check in registered_checks().values():
+        assert check.judges, check.name
+        assert any(check.judges_requirement(rid) for rid in specs.requirements), check.name
+
+
+def test_a_finding_cannot_be_built_positionally() -> None:
+    with pytest.raises(TypeError):
+        Deviation("CMD-GetJointVel", "[2152]", "nothing", "m")  # type: ignore[misc]
+    with pytest.raises(TypeError):
+        Note("CMD-GetJointVel", "nothing", "m")  # type: ignore[misc]
+
+
+def test_a_reported_finding_takes_the_section_of_its_requirement() -> None:
+    from conformance.spec import load_specs
+
+    specs = load_specs()
+    (located,) = soften_open(
+        [Deviation(requirement="CMD-MoveJoints/reached", expected="e", observed="o", message="m")],
+        specs.requirements,
+    )
+    assert located.section == specs.requirements["CMD-MoveJoints"].section
+
+
+def test_no_finding_in_the_suite_or_the_checks_is_given_its_section_by_hand() -> None:
+    import ast
+    from pathlib import Path
+
+    import conformance
+
+    root = Path(conformance.__file__).parent
+    # The client checks look the section up by requirement id in the mapping they are given
+    # (analyze reports them without the Driver); soften_open is the lookup itself.
+    allowed = {root / "checks" / "_client.py", root / "checks" / "_requirements.py"}
+    handed: list[str] = []
+    for path in [*root.glob("suite/*.py"), *root.glob("checks/*.py"), *root.glob("engine/*.py")]:
+        if path in allowed:
+            continue
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.Call) and getattr(node.func, "id", None) in ("Deviation", "Note"):
+                if any(keyword.arg == "section" for keyword in node.keywords):
+                    handed.append(f"{path.name}:{node.lineno}")
+    assert handed == []
+
+
+def test_a_selection_of_checks_minus_exclusions() -> None:
+    from conformance.checks import UnknownCheck, check_selection
+
+    assert check_selection((), ()) is None
+    assert check_selection(["payload_*"], ["payload_conforms"]) == set()
+    everything_but = check_selection((), ["reply_code_documented"])
+    assert everything_but is not None and "reply_code_documented" not in everything_but
+    assert "payload_conforms" in everything_but
+    with pytest.raises(UnknownCheck, match="no_such_check"):
+        check_selection((), ["no_such_check"])

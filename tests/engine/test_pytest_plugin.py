@@ -174,3 +174,25 @@ def test_a_blocked_case_is_skipped_with_the_deviation_that_blocks_it(tmp_path: P
     assert completed.returncode == 1, output  # the deviation that blocks the others fails its item
     assert "1 failed, 2 skipped" in output, output
     assert "blocked by CMD-ActivateRobot: ActivateRobot() answered [2001] (see case CMD-Case0)" in output
+
+
+def test_an_unknown_check_name_is_a_usage_error_of_the_plugin(tmp_path: Path) -> None:
+    with FakeEndpoint() as endpoint:
+        completed = _run_pytest(tmp_path, endpoint.port, "--conformance-exclude-checks=no_such_check")
+    output = completed.stdout + completed.stderr
+    assert completed.returncode == 4, output  # pytest's exit code for a usage error
+    assert "--conformance-exclude-checks: no check is named 'no_such_check'" in output
+    assert "Traceback" not in output
+
+
+def test_known_check_names_are_accepted_and_the_fake_suite_runs_as_without_them(tmp_path: Path) -> None:
+    with FakeEndpoint() as endpoint:
+        plain = _run_pytest(tmp_path, endpoint.port)
+        selected = _run_pytest(
+            tmp_path, endpoint.port, "--conformance-checks=reply_*", "--conformance-exclude-checks=payload_*"
+        )
+    output = selected.stdout + selected.stderr
+    assert selected.returncode == plain.returncode, output
+    assert "no check is named" not in output
+    # the fake suite reports by hand, not through checks: the same items fail and pass
+    assert plain.stdout.splitlines()[-1].split(" in ")[0] == selected.stdout.splitlines()[-1].split(" in ")[0]

@@ -229,6 +229,30 @@ MUTANTS = [
         f"PROTO-CONTROL-SECOND-REFUSED,{SHARED}",
     ),
     _mutant(
+        "monitoring [2026] reports theta1 beyond its limit",
+        [RewriteBody(2026, pattern=r"^[^,]+", repl="170", port="monitor")],
+        {"CODE-2026"},
+        f"PROTO-MESSAGE-FORMAT,MON-DEFAULT-PERIODIC,{SHARED}",
+    ),
+    _mutant(
+        "GetJoints reports theta1 beyond its limit",
+        [RewriteBody(2026, pattern=r"^[^,]+", repl="170", port="control")],
+        {"CODE-2026"},
+        f"CMD-GetJoints,PROTO-MESSAGE-FORMAT,{SHARED}",
+    ),
+    _mutant(
+        "SetEob(1) answered with the reply of SetEob(0)",
+        [ReplaceCode(2054, 2055, port="control")],
+        {"CMD-SetEob"},
+        f"CMD-SetEob,{SHARED}",
+    ),
+    _mutant(
+        "commands not refused in the error-mode sequence ([1011] dropped)",
+        [DropCode(1011, port="control")],
+        {"SEQ-ERROR-MODE"},
+        f"SEQ-ERROR-MODE,{SHARED}",
+    ),
+    _mutant(
         "[3086] dropped in the connection drop sequence",
         [DropCode(3086)],
         {"SEQ-COMMUNICATION-DROP", "CODE-3086"},
@@ -252,8 +276,10 @@ CONFORMANT = [
 ]
 
 
-def run_mutant(mutant: Mutant, report_dir: Path) -> tuple[int, dict[str, Any]]:
-    """Run the mutant's selection through the CLI parser and ``run_main``; give the exit code and report."""
+def run_mutant(mutant: Mutant, report_dir: Path, *extra: str) -> tuple[int, dict[str, Any]]:
+    """Run the mutant's selection through the CLI parser and ``run_main``; give the exit code and report.
+
+    ``extra`` arguments are added to the command line (e.g. ``--exclude-checks NAME``)."""
     from wire.proxy import WireProxy
 
     config = EmulatorConfig(control_port=0, monitor_port=0, stimulus_port=0)
@@ -265,6 +291,7 @@ def run_mutant(mutant: Mutant, report_dir: Path) -> tuple[int, dict[str, Any]]:
         argv += ["--control-port", str(proxy.control_port), "--monitor-port", str(proxy.monitor_port)]
         argv += ["--stimulus-port", str(robot.stimulus_port), "--allow-motion", "--profile", "quick"]
         argv += ["--max-duration", f"{BOUND_S:g}", "--report-dir", str(report_dir), "--select", mutant.select]
+        argv += list(extra)
         code = run_main(build_parser().parse_args(argv), out=io.StringIO(), err=io.StringIO())
     return code, json.loads((report_dir / "report.json").read_text(encoding="utf-8"))
 
