@@ -34,6 +34,7 @@ from conformance.checks._monitoring import (
     periodic_codes,
     periodic_set_conformance,
     split_cycles,
+    state_change_reported,
     timestamps_monotonic,
 )
 from conformance.checks._motion import checkpoint_reported, eob_eom_conformance, position_reached
@@ -58,6 +59,7 @@ from conformance.checks._registry import (
     select_checks,
 )
 from conformance.checks._replies import (
+    activation_refused,
     alternate_codes,
     banner_received,
     command_answered,
@@ -71,6 +73,7 @@ from conformance.checks._replies import (
     refused_during_step,
     refused_in_error_mode,
     replies_for_arguments,
+    reply_as_documented,
     reply_code_documented,
     reply_for_argument,
     second_control_connection_refused,
@@ -81,11 +84,12 @@ from conformance.checks._replies import (
 from conformance.checks._requirements import PROTOCOL_RULES, Rule, soften_open
 from conformance.checks._sequences import (
     ExpectedMessage,
+    message_not_sent,
     sequence_connection_closed,
     sequence_motion_stopped,
     sequence_step_conformance,
 )
-from conformance.checks._settings import setting_value_conforms
+from conformance.checks._settings import setting_reads_back, setting_value_conforms
 from conformance.checks._status import (
     STATUS_FIELDS,
     status_after_command,
@@ -111,6 +115,7 @@ __all__ = [
     "ObservedMessage",
     "Rule",
     "UnknownCheck",
+    "activation_refused",
     "alternate_codes",
     "banner_received",
     "check",
@@ -143,6 +148,7 @@ __all__ = [
     "merge_findings",
     "message_framing",
     "message_grammar",
+    "message_not_sent",
     "messages_of",
     "monitoring_period_conformance",
     "no_blanks_on_monitoring_port",
@@ -158,6 +164,7 @@ __all__ = [
     "refused_in_error_mode",
     "registered_checks",
     "replies_for_arguments",
+    "reply_as_documented",
     "reply_code_documented",
     "reply_for_argument",
     "second_control_connection_refused",
@@ -166,9 +173,11 @@ __all__ = [
     "sequence_connection_closed",
     "sequence_motion_stopped",
     "sequence_step_conformance",
+    "setting_reads_back",
     "setting_value_conforms",
     "soften_open",
     "split_cycles",
+    "state_change_reported",
     "status_after_command",
     "status_change_announced",
     "status_values",

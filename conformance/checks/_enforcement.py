@@ -37,6 +37,7 @@ SPEC_KEYS: Mapping[str, tuple[str, str]] = MappingProxyType(
         "commands.emits": ("commands.yaml", "the messages a command causes besides its reply"),
         "commands.requires": ("commands.yaml", "the state a command needs (refused otherwise)"),
         "commands.args": ("commands.yaml", "argument arity, min/max and allowed values"),
+        "commands.readback": ("commands.yaml", "the getter a setting reads back through (the value set)"),
         "commands.default": ("commands.yaml", "the value a setting has at boot or deactivation"),
         "commands.persistence": ("commands.yaml", "whether a setting survives deactivation and reboot"),
         "codes.payload": ("codes.yaml", "the return values of a code: fields, types, allowed values"),
@@ -108,6 +109,8 @@ def constraints_of(specs: SpecSet) -> dict[str, frozenset[str]]:
             spec = specs.codes.get(emitted)
             if spec is not None:
                 add("commands.emits", *_ports(spec.ports))
+        if command.readback:
+            add("commands.readback", "setting")
         if command.default is not None:
             add("commands.default", "readback")
         if command.persistence not in ("", "none"):

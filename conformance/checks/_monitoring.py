@@ -198,7 +198,10 @@ def end_of_cycle_last(
     Table 3: "[2230][t] End of cycle indication (all data for current cycle has been sent)". A periodic
     message stamped at or before the last [2230]'s time arrived after its cycle was closed; a periodic code
     seen twice without a [2230] between means a cycle was never closed.
+    ``section`` is not used (a finding's section comes from its requirement): it stays while
+    ``capture/_analyze`` passes it.
     """
+    del section
     periodic = periodic_codes(codes)
     # chg+prd codes (2228, 2229) may also come on change, between cycles: they cannot repeat wrongly.
     periodic_only = {code for code in periodic if not codes[code].chg}
@@ -270,7 +273,10 @@ def timestamps_monotonic(
 
     RC › SetRtc: the µs timestamps come from "an internal monotonic timer that cannot be reset"; each
     [2230][t] stamps a new cycle.
+    ``section`` is not used (a finding's section comes from its requirement): it stays while
+    ``capture/_analyze`` passes it.
     """
+    del section
     last: dict[int, int] = {}
     backwards: list[str] = []
     for message in messages:
@@ -327,3 +333,45 @@ def enabled_set_reported(
             transcript=transcript,
         )
     ]
+
+
+@check(judges=("CODE-*",), enforces=("codes.chg@monitoring",))
+def state_change_reported(
+    code: CodeSpec,
+    field: int,
+    values: Sequence[str],
+    seen: Sequence[RobotMessage],
+    cause: str,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """A state change is sent on the monitoring port as its code, whose state field takes each value the
+    change causes, in order.
+
+    Table 3, chg column: the robot sends the message when the state changes (e.g. [3048] drive overload,
+    [2226] hard deceleration start and end). ``seen`` are the first [code] messages after ``cause``.
+    """
+    if len(seen) < len(values):
+        return [
+            Deviation(
+                requirement=code.id,
+                expected=f"[{code.code}] on the monitoring port after {cause!r} (Table 3)",
+                observed=" ".join(str(m) for m in seen) or "nothing",
+                message=f"{cause}: no [{code.code}] on the monitoring port",
+                transcript=transcript,
+            )
+        ]
+    findings: list[Finding] = []
+    name = code.payload.fields[field] if field < len(code.payload.fields) else f"field {field + 1}"
+    for message, expected in zip(seen, values, strict=False):
+        fields = values_of(message)
+        if len(fields) > field and fields[field].strip() != expected:
+            findings.append(
+                Deviation(
+                    requirement=code.id,
+                    expected=f"[{code.code}] with {name} = {expected}",
+                    observed=str(message),
+                    message=f"{cause}: the state reported is not the one caused",
+                    transcript=transcript,
+                )
+            )
+    return findings

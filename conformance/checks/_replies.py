@@ -228,7 +228,7 @@ def syntax_error_rejected(
     return _refused_with(requirement, sent, reply, {SYNTAX_ERROR}, "a syntax error", transcript)
 
 
-@check(judges=("PROTO-*",))
+@check(judges=("PROTO-MAX-LENGTH", "CODE-3003"))
 def overlong_command_rejected(
     sent_length: int,
     reply: RobotMessage | None,
@@ -468,28 +468,32 @@ def variant_handled(
     ]
 
 
-@check(judges=("PROTO-CONTROL-SECOND-REFUSED",))
+@check(judges=("PROTO-CONTROL-SECOND-REFUSED", "PROTO-CONTROL-UPGRADE-REFUSED"))
 def second_control_connection_refused(
     requirement: str,
     section: str,
     first_message: RobotMessage | None,
     closed_by_robot: bool,
     transcript: tuple[TranscriptEntry, ...] = (),
+    refusal: int = ANOTHER_USER,
 ) -> list[Finding]:
-    """A second control connection gets [3001] and is then closed by the robot.
+    """A control connection the robot cannot serve gets its refusal code and is then closed by the robot.
 
     §3.1.1: "Only one control connection is allowed at a time"; Table 1: "[3001][Another user is already
     connected, closing connection.] … The robot disconnects from the user immediately after sending this
-    message."
+    message"; "[3002][A firmware upgrade is in progress (connection refused).]" (``refusal`` = 3002).
+    ``section`` is not used (a finding's section comes from its requirement): it stays while
+    ``capture/_analyze`` passes it.
     """
+    del section
     findings: list[Finding] = []
-    if first_message is None or first_message.code != ANOTHER_USER:
+    if first_message is None or first_message.code != refusal:
         findings.append(
             Deviation(
                 requirement=requirement,
-                expected="[3001][Another user is already connected, closing connection.]",
+                expected=f"[{refusal}] as the first message, then the connection closed",
                 observed=str(first_message) if first_message is not None else "no message",
-                message="a second control connection was not refused with [3001]",
+                message=f"a control connection the robot cannot serve was not refused with [{refusal}]",
                 transcript=transcript,
             )
         )
@@ -497,9 +501,9 @@ def second_control_connection_refused(
         findings.append(
             Deviation(
                 requirement=requirement,
-                expected="the robot closes the second control connection",
+                expected=f"the robot closes the connection it refused with [{refusal}]",
                 observed="the connection stayed open",
-                message="the second control connection was not closed by the robot",
+                message="the refused control connection was not closed by the robot",
                 transcript=transcript,
             )
         )
@@ -527,8 +531,10 @@ def banner_received(
 
     Table 2: "[3000][Connected to … x_x_x.x.x.] Confirms connection to robot"; Table 3 lists it for the
     monitoring port. The text after "Connected to" is elided in the manual: a banner that does not match
-    the robot profile's pattern is only a note.
+    the robot profile's pattern is only a note. ``section`` is not used (a finding's section comes from
+    its requirement): it stays while ``capture/_analyze`` passes it.
     """
+    del section
     if first_message is None or first_message.code != 3000:
         return [
             Deviation(
@@ -716,3 +722,72 @@ def refused_during_step(
     robot is in error.] until it receives a ResetError command".
     """
     return _refused_with(requirement, sent, reply, {code}, f"{step}: a command the step refuses", transcript)
+
+
+@check(judges=("PROTO-*", "CMD-*", "CODE-*", "SEQ-*"))
+def reply_as_documented(
+    requirement: str,
+    sent: str,
+    reply: RobotMessage | None,
+    expected: Collection[int],
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """A command that a rule (not only the command's own entry) gives a reply for gets one of its codes.
+
+    §3.3.1: ResetError in error mode answers "[2005][The error was reset.]", and [2006] when there is
+    no error; RC › ResumeMotion [2043]; Table 1: [1007] for a joint target beyond its limits; a command
+    after an over-long one is handled normally (Table 1, [3003]: only the over-long one is refused).
+    """
+    if reply is not None and reply.code in expected:
+        return []
+    wanted = " or ".join(f"[{code}]" for code in sorted(expected))
+    observed = str(reply) if reply is not None else "no reply"
+    return [
+        Deviation(
+            requirement=requirement,
+            expected=f"{sent} answered {wanted}",
+            observed=observed,
+            message=f"{sent} was answered {observed}, not {wanted}",
+            transcript=transcript,
+        )
+    ]
+
+
+@check(judges=("CODE-*",))
+def activation_refused(
+    code: CodeSpec,
+    reply: RobotMessage | None,
+    activated: bool,
+    codes: Mapping[int, CodeSpec],
+    condition: str,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """While a safety condition holds ActivateRobot fails: a Table 1 error, and the robot stays deactivated.
+
+    §3.3.3: the E-Stop removes motor power; Table 1 "[1013][Activation failed.]". Another Table 1 error
+    than ``code`` is a note (the chapter names [1013] for a failed activation without saying it is the
+    only one).
+    """
+    observed = str(reply) if reply is not None else "no reply"
+    spec = codes.get(reply.code) if reply is not None else None
+    error = reply is not None and (spec is None or "error" in spec.tables)
+    if activated or not error:
+        return [
+            Deviation(
+                requirement=code.id,
+                expected=f"[{code.code}] to ActivateRobot while {condition}; robot not activated",
+                observed=f"{observed}; as={int(activated)}",
+                message=f"ActivateRobot did not fail while {condition}",
+                transcript=transcript,
+            )
+        ]
+    if reply is not None and reply.code != code.code:
+        return [
+            Note(
+                requirement=code.id,
+                observed=observed,
+                message=f"ActivateRobot while {condition} was refused with another Table 1 error than "
+                f"[{code.code}]",
+            )
+        ]
+    return []

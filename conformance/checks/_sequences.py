@@ -198,3 +198,32 @@ def sequence_motion_stopped(
                 )
             ]
     return []
+
+
+@check(judges=("SEQ-*", "PROTO-*", "CMD-*", "CODE-*", "MON-*"))
+def message_not_sent(
+    forbidden: Sequence[ExpectedLike],
+    observed: Sequence[RobotMessage],
+    requirement: str,
+    during: str,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """A message that a rule rules out for a stretch of the exchange does not come during it.
+
+    MC › PauseMotion: queued motion waits while paused (its [3030][n] only after ResumeMotion); §3.3.1:
+    the motion queue error mode clears never runs; Table 2: the banner [3000] is "Sent only at initial
+    connection"; RC › SetCtrlPortMonitoring(0): no more monitoring data on the control port.
+    """
+    sent = [message for message in observed for item in forbidden if _matches(item, message, item.code)]
+    if not sent:
+        return []
+    more = f" (+{len(sent) - 3})" if len(sent) > 3 else ""
+    return [
+        Deviation(
+            requirement=requirement,
+            expected=f"no {' '.join(describe_expected(item) for item in forbidden)} {during}",
+            observed=" ".join(str(message) for message in sent[:3]) + more,
+            message=f"{describe_expected(forbidden[0])} came {during}",
+            transcript=transcript,
+        )
+    ]

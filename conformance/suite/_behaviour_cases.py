@@ -14,11 +14,11 @@ from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
-    Deviation,
     ExpectedMessage,
     error_mode_entered,
     messages_of,
     reply_code_documented,
+    sequence_connection_closed,
     sequence_step_conformance,
     setting_value_conforms,
     status_after_command,
@@ -227,15 +227,9 @@ def persistent_across_reboot(ctx: CaseContext) -> None:
         replies = [m for m in link.since(mark) if m.message is not None]
         if replies and replies[0].message is not None:
             driver.judge(reply_code_documented, reboot, replies[0].message, specs.codes)
+        waited = driver.wait_s(ACTIVATION_WAIT_S)
+        driver.judge(sequence_connection_closed, closed, waited, reboot.id, "RebootRobot (§3.3.8)")
         if not closed:
-            driver.report(
-                Deviation(
-                    requirement=reboot.id,
-                    expected="every connection closed by the reboot (§3.3.8)",
-                    observed="the control connection stayed open",
-                    message="RebootRobot did not restart the robot",
-                )
-            )
             return
         _reconnect(driver, ACTIVATION_WAIT_S)
         driver.judge(

@@ -3,13 +3,11 @@ unmet, wrong arity, boundary-outside arguments (Table 1: 1003 / 1005 / 1011 / 10
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
-    Deviation,
     Note,
     command_answered,
     invalid_argument_rejected,
@@ -18,10 +16,10 @@ from conformance.checks import (
     refused_in_error_mode,
     reply_code_documented,
     reply_for_argument,
+    setting_reads_back,
     status_after_command,
     values_of,
 )
-from conformance.protocol import parse_float
 from conformance.suite._arguments import (
     InvalidValue,
     invalid_values,
@@ -200,44 +198,6 @@ READBACK_TOLERANCE = {"SetRtc": 5.0}
 NOT_RESTORED = frozenset({"SetRtc"})
 
 
-def _same_value(sent: str, read: str, tolerance: float = 1e-6) -> bool:
-    a, b = parse_float(sent), parse_float(read)
-    if a is not None and b is not None:
-        return math.isclose(a, b, rel_tol=1e-6, abs_tol=tolerance)
-    return sent.strip() == read.strip()
-
-
-def _readback_findings(
-    command: CommandSpec, sent: Sequence[str], read: Sequence[str] | None
-) -> list[Deviation]:
-    if read is None:
-        return [
-            Deviation(
-                requirement=command.id,
-                expected=f"{command.readback} reads back {list(sent)}",
-                observed="no readable reply",
-                message=f"the value set by {command.name} could not be read back",
-            )
-        ]
-    if command.variadic:
-        return []  # compared by the monitoring cases (the set reported by [2117])
-    if command.readback and command.readback.startswith("GetRt"):
-        return []  # real-time states (outputs, vacuum) follow with a delay: judged by their own cases
-    compared = list(read[: len(sent)])
-    tolerance = READBACK_TOLERANCE.get(command.name, 1e-6)
-    same = all(_same_value(s, r, tolerance) for s, r in zip(sent, compared, strict=False))
-    if len(compared) < len(sent) or not same:
-        return [
-            Deviation(
-                requirement=command.id,
-                expected=f"{command.readback} reads back {list(sent)}",
-                observed=f"{list(read)}",
-                message=f"the value read back after {command.name} differs from the value set",
-            )
-        ]
-    return []
-
-
 def _read_back(driver: Driver, command: CommandSpec, args: Sequence[str]) -> list[str] | None:
     """The value read back; user joint limits read back only while enabled (DR › GetJointLimits p. 237)."""
     if command.name != "SetJointLimits":
@@ -295,7 +255,8 @@ def accepted_case(specs: SpecSet, command: CommandSpec) -> Case:
                     )
             elif success and command.readback and command.readback != "GetStatusRobot":
                 read = _read_back(driver, command, args)
-                driver.report(*_readback_findings(command, args, read))
+                tolerance = READBACK_TOLERANCE.get(command.name, 1e-6)
+                driver.judge(setting_reads_back, command, args, read, tolerance)
         finally:
             _undo(driver, command)
             driver.restore_setting(command, before)

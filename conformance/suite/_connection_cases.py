@@ -10,11 +10,15 @@ from typing import TYPE_CHECKING
 
 from conformance.checks import (
     Deviation,
+    ExpectedMessage,
     Note,
     banner_received,
     equivalent_reply,
     message_framing,
+    message_not_sent,
+    messages_of,
     overlong_command_rejected,
+    reply_as_documented,
     second_control_connection_refused,
     status_after_command,
     syntax_error_rejected,
@@ -97,17 +101,15 @@ def banner_control_case(specs: SpecSet) -> Case:
                 exchange = driver.exchange("GetStatusRobot()", channel=channel)
                 # Every [3000] of the connection after the first: one right behind the first is
                 # already buffered before the exchange, so the exchange's window alone would miss it.
-                again = [m.message for m in channel.messages if m.code == 3000][1:]
-                if again:
-                    driver.report(
-                        Deviation(
-                            requirement=requirement,
-                            expected="[3000] once per connection, at connection time",
-                            observed=str(again[0]),
-                            message="the banner was sent again on the same control connection",
-                            transcript=exchange.transcript,
-                        )
-                    )
+                later = messages_of(channel.messages)[1:]
+                driver.judge(
+                    message_not_sent,
+                    [ExpectedMessage(3000)],
+                    later,
+                    requirement,
+                    "again on the same control connection",
+                    exchange.transcript,
+                )
         finally:
             channel.close()
 
@@ -399,16 +401,8 @@ def overlong_case(specs: SpecSet) -> Case:
         exchange = driver.exchange(text)
         driver.judge(overlong_command_rejected, len(text), exchange.message, requirement, exchange.transcript)
         after = driver.exchange("GetStatusRobot()")
-        if after.message is None or after.message.code != 2007:
-            driver.report(
-                Deviation(
-                    requirement=requirement,
-                    expected="the next command is handled normally",
-                    observed=str(after.message) if after.message else "no reply",
-                    message="after an over-long command the robot did not answer the next one",
-                    transcript=after.transcript,
-                )
-            )
+        sent = "GetStatusRobot() after an over-long command"
+        driver.judge(reply_as_documented, requirement, sent, after.message, {2007}, after.transcript)
 
     return make_case(
         specs,

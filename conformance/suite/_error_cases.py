@@ -4,13 +4,19 @@ fault comes from user joint limits narrower than a small move (CC › SetJointLi
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
     Deviation,
+    ExpectedMessage,
     error_mode_entered,
+    message_not_sent,
+    messages_of,
     refused_in_error_mode,
+    reply_as_documented,
+    sequence_step_conformance,
     status_after_command,
     values_of,
 )
@@ -158,29 +164,16 @@ def queue_cleared(driver: Driver) -> None:
     driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joint_target()) + ")")
     driver.exchange(f"SetCheckpoint({number})")
     enter_error_mode(driver)
-    _expect_discarded(
-        driver,
-        number,
-        mark,
-        Deviation(
-            requirement=requirement,
-            expected=f"[3040][{number}] when error mode clears the queue",
-            observed="no [3040]",
-            message="the pending checkpoint was not discarded on entering error mode",
-        ),
-    )
+    _expect_discarded(driver, number, mark, requirement, "entering error mode with the checkpoint pending")
     leave_error_mode(driver)
-    after = planner.checkpoint(timeout=MOTION_WAIT_S)
-    window = driver.control.since(mark)
-    if any(m.code == 3030 and (m.body or "").strip() == str(number) for m in window):
-        driver.report(
-            Deviation(
-                requirement=requirement,
-                expected="the motion queued before the error never runs",
-                observed=f"[3030][{number}] after ResumeMotion (then [3030][{after}])",
-                message="error mode did not clear the motion queue",
-            )
-        )
+    planner.checkpoint(timeout=MOTION_WAIT_S)
+    driver.judge(
+        message_not_sent,
+        [ExpectedMessage(3030, (str(number),))],
+        messages_of(driver.control.since(mark)),
+        requirement,
+        "after error mode cleared the queue that held it",
+    )
     if planner.joints() != start:
         planner.moved = True
         planner.return_home()
@@ -198,33 +191,24 @@ def refused_checkpoint_discarded(driver: Driver) -> None:
         if exchange.code != 1011:
             return  # not refused (judged by PROTO-ERROR-MODE-REFUSE-1011): nothing discarded to judge
         _expect_discarded(
-            driver,
-            number,
-            mark,
-            Deviation(
-                requirement=code.id,
-                expected=f"[3040][{number}] after SetCheckpoint({number}) was refused with [1011] "
-                f"(ERRATA-R-11)",
-                observed="no [3040]",
-                message="a checkpoint refused in error mode, which will never be reached, was not discarded",
-                transcript=exchange.transcript,
-            ),
+            driver, number, mark, code.id, f"SetCheckpoint({number}) refused with [1011] (ERRATA-R-11)"
         )
     finally:
         leave_error_mode(driver)
 
 
-def _expect_discarded(driver: Driver, number: int, mark: int, missing: Deviation) -> None:
-    """MC › SetCheckpoint, §3.2.3: a checkpoint that will never be reached is discarded with [3040][n];
-    ``missing`` is reported when it does not come."""
-    try:
+def _expect_discarded(driver: Driver, number: int, mark: int, requirement: str, step: str) -> None:
+    """MC › SetCheckpoint, §3.2.3: a checkpoint that will never be reached is discarded with [3040][n]
+    (judged on what came by the event deadline)."""
+    with contextlib.suppress(DeadlineExceeded):
         driver.control.wait_for(
             lambda r: r.code == 3040 and (r.body or "").strip() == str(number),
             timeout=driver.wait_s(EVENT_WAIT_S),
             since=mark,
         )
-    except DeadlineExceeded:
-        driver.report(missing)
+    window = messages_of(driver.control.since(mark))
+    expected = [ExpectedMessage(3040, (str(number),))]
+    driver.judge(sequence_step_conformance, expected, window, True, requirement, step)
 
 
 def reset_and_resume(driver: Driver) -> None:
@@ -232,15 +216,7 @@ def reset_and_resume(driver: Driver) -> None:
     resume = "PROTO-ERROR-MODE-RESUME-NEEDED"
     enter_error_mode(driver)
     reply = driver.await_reply("ResetError()", {2005, 2006}, REPLY_WAIT_S)
-    if reply.code != 2005:
-        driver.report(
-            Deviation(
-                requirement=reset,
-                expected="[2005][The error was reset.]",
-                observed=str(reply.message),
-                message="ResetError in error",
-            )
-        )
+    driver.judge(reply_as_documented, reset, "ResetError() in error", reply.message, {2005})
     driver.judge(
         status_after_command,
         driver.status_message(),
@@ -249,15 +225,7 @@ def reset_and_resume(driver: Driver) -> None:
         "ResetError",
     )
     again = driver.await_reply("ResetError()", {2005, 2006}, REPLY_WAIT_S)
-    if again.code != 2006:
-        driver.report(
-            Deviation(
-                requirement=reset,
-                expected="[2006][There was no error to reset.]",
-                observed=str(again.message),
-                message="ResetError again",
-            )
-        )
+    driver.judge(reply_as_documented, reset, "ResetError() again, out of error", again.message, {2006})
     driver.resume()
     driver.judge(status_after_command, driver.status_message(), {"pm": 0}, resume, "ResumeMotion")
 

@@ -20,12 +20,12 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
-    Deviation,
     Note,
     error_mode_entered,
     message_grammar,
     payload_conforms,
     refused_in_error_mode,
+    reply_as_documented,
     sent_on_documented_port,
     status_after_command,
 )
@@ -110,15 +110,7 @@ def _queued_refused(driver: Driver, joints: list[float] | None) -> None:
 def _reset_and_resume(driver: Driver, code: CodeSpec) -> None:
     """ResetError → [2005], es = 0; ResumeMotion → [2043], pm = 0 (§3.3.1)."""
     reply = driver.await_reply("ResetError()", {2005, 2006, NOT_RESETTABLE}, REPLY_WAIT_S)
-    if reply.code != 2005:
-        driver.report(
-            Deviation(
-                requirement=RESET,
-                expected="[2005][The error was reset.]",
-                observed=str(reply.message) if reply.message is not None else "no reply",
-                message=f"ResetError after the resettable fault [{code.code}] did not reset it",
-            )
-        )
+    driver.judge(reply_as_documented, RESET, f"ResetError() after [{code.code}]", reply.message, {2005})
     driver.judge(
         status_after_command,
         driver.status_message(),
@@ -127,15 +119,9 @@ def _reset_and_resume(driver: Driver, code: CodeSpec) -> None:
         "ResetError",
     )
     resumed = driver.await_reply("ResumeMotion()", {2043}, REPLY_WAIT_S)
-    if resumed.code != 2043:
-        driver.report(
-            Deviation(
-                requirement=RESUME,
-                expected="[2043][Motion resumed.]",
-                observed=str(resumed.message) if resumed.message is not None else "no reply",
-                message=f"ResumeMotion after resetting [{code.code}] did not resume",
-            )
-        )
+    driver.judge(
+        reply_as_documented, RESUME, f"ResumeMotion() after resetting [{code.code}]", resumed.message, {2043}
+    )
     driver.judge(
         status_after_command,
         driver.status_message(),

@@ -8,17 +8,21 @@ checkpoints and barriers, never with sleeps.
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
     Deviation,
+    ExpectedMessage,
     Note,
     checkpoint_reported,
     eob_eom_conformance,
     floats_of,
+    message_not_sent,
     messages_of,
     position_reached,
+    sequence_step_conformance,
     status_after_command,
     values_of,
 )
@@ -163,32 +167,22 @@ def pause_keeps_queue(driver: Driver, planner: MotionPlanner) -> None:
     driver.exchange(f"SetCheckpoint({number})")
     planner.moved = True
     held = driver.barrier(mark)
-    if any(m.code == 3030 and (m.body or "").strip() == str(number) for m in held):
-        driver.report(
-            Deviation(
-                requirement=pause.id,
-                expected="queued motion waits while paused",
-                observed=f"[3030][{number}] before ResumeMotion",
-                message="motion queued while paused was executed without ResumeMotion",
-            )
-        )
+    checkpoint = [ExpectedMessage(3030, (str(number),))]
+    driver.judge(
+        message_not_sent, checkpoint, messages_of(held), pause.id, "while paused, before ResumeMotion"
+    )
     resume_mark = driver.control.mark()
     driver.resume()
-    try:
+    with contextlib.suppress(DeadlineExceeded):
         driver.wait_for(
             lambda r: r.code == 3030 and (r.body or "").strip() == str(number),
             since=resume_mark,
             timeout=MOTION_WAIT_S,
         )
-    except DeadlineExceeded:
-        driver.report(
-            Deviation(
-                requirement=resume.id,
-                expected=f"[3030][{number}] once the motion resumed",
-                observed="no checkpoint",
-                message="the queue kept during the pause did not run after ResumeMotion",
-            )
-        )
+    resumed = messages_of(driver.control.since(resume_mark))
+    driver.judge(
+        sequence_step_conformance, checkpoint, resumed, True, resume.id, "the queue kept while paused"
+    )
     driver.judge(status_after_command, driver.status_message(), {"pm": 0}, resume.id, "ResumeMotion")
 
 

@@ -10,7 +10,14 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING
 
-from conformance.checks import Deviation, Note, payload_conforms, values_of
+from conformance.checks import (
+    activation_refused,
+    messages_of,
+    payload_conforms,
+    reply_as_documented,
+    second_control_connection_refused,
+    state_change_reported,
+)
 from conformance.suite._cases import make_case
 from conformance.suite._driver import ACTIVATION_WAIT_S, EVENT_WAIT_S, Driver
 from conformance.suite._errors import stimulate
@@ -39,30 +46,15 @@ def activation_refused_under_estop(ctx: CaseContext) -> None:
             pass  # the [2004] is judged by SEQ-ESTOP
         exchange = driver.exchange("ActivateRobot()", timeout=ACTIVATION_WAIT_S)
         activated = driver.status().get("as") == 1
-        observed = str(exchange.message) if exchange.message is not None else "no reply"
-        error = exchange.code is not None and "error" in getattr(
-            driver.specs.codes.get(exchange.code), "tables", ("error",)
+        driver.judge(
+            activation_refused,
+            code,
+            exchange.message,
+            activated,
+            driver.specs.codes,
+            "the E-Stop is pressed (§3.3.3)",
+            exchange.transcript,
         )
-        if activated or not error:
-            driver.report(
-                Deviation(
-                    requirement=code.id,
-                    expected="[1013][Activation failed.] to ActivateRobot under an E-Stop; robot not "
-                    "activated",
-                    observed=f"{observed}; as={int(activated)}",
-                    message="ActivateRobot did not fail while the E-Stop was pressed (§3.3.3)",
-                    transcript=exchange.transcript,
-                )
-            )
-        elif exchange.code != 1013:
-            driver.report(
-                Note(
-                    requirement=code.id,
-                    observed=observed,
-                    message="ActivateRobot under an E-Stop was refused with another Table 1 error than "
-                    "[1013]",
-                )
-            )
     finally:
         for text in ("estop 0", "reset"):
             stimulate(driver, text)
@@ -82,18 +74,13 @@ def _refused_while(
         stimulate(driver, f"{condition} 1")
         try:
             exchange = driver.exchange(command, timeout=ACTIVATION_WAIT_S)
-            if exchange.code != code_number:
-                driver.report(
-                    Deviation(
-                        requirement=code.id,
-                        expected=f"[{code_number}] to {command} while {condition} (Table 1: {code.title})",
-                        observed=str(exchange.message) if exchange.message is not None else "no reply",
-                        message=f"{command} was not refused with [{code_number}] while {condition}",
-                        transcript=exchange.transcript,
-                    )
-                )
-            elif exchange.message is not None:
-                driver.judge(payload_conforms, exchange.message, code, exchange.transcript)
+            sent = f"{command} while {condition} (Table 1: {code.title})"
+            refused = {code_number}
+            if not driver.judge(
+                reply_as_documented, code.id, sent, exchange.message, refused, exchange.transcript
+            ):
+                if exchange.message is not None and exchange.code == code_number:
+                    driver.judge(payload_conforms, exchange.message, code, exchange.transcript)
         finally:
             ctx.stimulus().send(f"{condition} 0", timeout=driver.wait_s())
             driver.known_state(activated=True)
@@ -135,31 +122,10 @@ def _state_case_body(
             for stimulus, values in stimuli:
                 mark = monitor.mark()
                 stimulate(driver, stimulus)
-                seen = _monitor_messages(driver, monitor, mark, code_number, len(values))
-                if len(seen) < len(values):
-                    driver.report(
-                        Deviation(
-                            requirement=code.id,
-                            expected=f"[{code_number}] on the monitoring port after {stimulus!r} (Table 3)",
-                            observed=" ".join(str(m.message) for m in seen) or "nothing",
-                            message=f"{stimulus}: no [{code_number}] on the monitoring port",
-                        )
-                    )
-                    continue
-                for received, expected in zip(seen, values, strict=True):
-                    if received.message is None:
-                        continue
-                    driver.judge(payload_conforms, received.message, code, ())
-                    fields = values_of(received.message)
-                    if len(fields) > field and fields[field].strip() != expected:
-                        driver.report(
-                            Deviation(
-                                requirement=code.id,
-                                expected=f"[{code_number}] with {code.payload.fields[field]} = {expected}",
-                                observed=str(received.message),
-                                message=f"{stimulus}: the state reported is not the one caused",
-                            )
-                        )
+                seen = messages_of(_monitor_messages(driver, monitor, mark, code_number, len(values)))
+                driver.judge(state_change_reported, code, field, values, seen, stimulus)
+                for message in seen[: len(values)]:
+                    driver.judge(payload_conforms, message, code, ())
         finally:
             for text in releases:
                 try:
@@ -190,15 +156,7 @@ def upgrade_refuses_connections(ctx: CaseContext) -> None:
             closed = channel.closed_by_peer(timeout=driver.wait_s(EVENT_WAIT_S))
         finally:
             channel.close()
-        if first is None or first.code != 3002 or not closed:
-            driver.report(
-                Deviation(
-                    requirement=requirement,
-                    expected="[3002] on a control connection during a firmware upgrade, then closed",
-                    observed=f"{first or 'nothing'}; connection {'closed' if closed else 'open'}",
-                    message="a control connection during a firmware upgrade was not refused with [3002]",
-                )
-            )
+        driver.judge(second_control_connection_refused, requirement, "", first, closed, refusal=3002)
     finally:
         ctx.stimulus().send("firmware-upgrade 0", timeout=driver.wait_s())
         driver.known_state(activated=True)

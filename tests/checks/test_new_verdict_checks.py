@@ -6,14 +6,21 @@ from __future__ import annotations
 
 import pytest
 
-from checks.builders import CODES, message
+from checks.builders import CODES, code, message
 from conformance.checks import (
     Deviation,
+    ExpectedMessage,
     Note,
+    activation_refused,
     command_answered,
     joint_positions_within_limits,
+    message_not_sent,
     refused_during_step,
+    reply_as_documented,
     reply_for_argument,
+    second_control_connection_refused,
+    setting_reads_back,
+    state_change_reported,
 )
 from conformance.spec import SpecSet, load_specs
 
@@ -97,3 +104,87 @@ def test_an_open_reply_left_unanswered_is_only_a_note(specs: SpecSet) -> None:
     assert instantaneous, "the specs have no command whose replies are open"
     (finding,) = command_answered(instantaneous[0], None)
     assert isinstance(finding, Note)
+
+
+def test_a_reply_a_rule_gives_passes_and_any_other_is_a_deviation_on_that_rule() -> None:
+    reset = "PROTO-ERROR-MODE-RESET"
+    assert reply_as_documented(reset, "ResetError()", message("[2005][The error was reset.]"), {2005}) == []
+    (finding,) = reply_as_documented(
+        reset, "ResetError()", message("[2006][There was no error to reset.]"), {2005}
+    )
+    assert isinstance(finding, Deviation) and finding.requirement == reset
+    (silent,) = reply_as_documented(reset, "ResetError()", None, {2005})
+    assert silent.observed == "no reply"
+
+
+def test_a_message_ruled_out_for_a_stretch_is_a_deviation_when_it_comes() -> None:
+    checkpoint = [ExpectedMessage(3030, ("7",))]
+    quiet = [message("[2007][1,1,0,0,1,0,0]"), message("[3030][8]")]
+    assert message_not_sent(checkpoint, quiet, "CMD-PauseMotion", "while paused") == []
+    (finding,) = message_not_sent(
+        checkpoint, [*quiet, message("[3030][7]")], "CMD-PauseMotion", "while paused"
+    )
+    assert isinstance(finding, Deviation)
+    assert finding.requirement == "CMD-PauseMotion" and finding.observed == "[3030][7]"
+
+
+def test_any_payload_of_a_ruled_out_code_counts() -> None:
+    (finding,) = message_not_sent(
+        [ExpectedMessage(3000)], [message("[3000][Connected]")], "PROTO-BANNER", "again"
+    )
+    assert "again" in finding.message
+
+
+#: A chg message of the monitoring port with a timestamp and a state (as [2226] hard deceleration).
+STATE = code(
+    2226, ("t", "active"), ("timestamp", "int"), ports=("monitoring",), tables=("monitoring",), chg=True
+)
+
+
+def test_a_state_change_reported_with_the_values_caused_passes() -> None:
+    seen = [message("[2226][10,1]"), message("[2226][20,0]")]
+    assert state_change_reported(STATE, 1, ["1", "0"], seen, "hard-deceleration") == []
+
+
+def test_a_state_change_not_reported_or_with_another_value_is_a_deviation() -> None:
+    (missing,) = state_change_reported(STATE, 1, ["1", "0"], [message("[2226][10,1]")], "hard-deceleration")
+    assert isinstance(missing, Deviation) and "no [2226]" in missing.message
+    (wrong,) = state_change_reported(STATE, 1, ["1"], [message("[2226][10,0]")], "hard-deceleration")
+    assert wrong.requirement == "CODE-2226" and "not the one caused" in wrong.message
+
+
+def test_activation_under_an_estop_must_fail_and_leave_the_robot_deactivated(specs: SpecSet) -> None:
+    failed = specs.codes[1013]
+    refusal = message("[1013][Activation failed.]")
+    assert activation_refused(failed, refusal, False, specs.codes, "the E-Stop is pressed") == []
+    (activated,) = activation_refused(
+        failed, message("[2000][Motors activated.]"), True, specs.codes, "E-Stop"
+    )
+    assert isinstance(activated, Deviation) and activated.requirement == "CODE-1013"
+    (other,) = activation_refused(
+        failed, message("[1011][The robot is in error.]"), False, specs.codes, "E-Stop"
+    )
+    assert isinstance(other, Note)
+
+
+def test_a_connection_refused_during_an_upgrade_gets_3002_and_is_closed() -> None:
+    requirement = "PROTO-CONTROL-UPGRADE-REFUSED"
+    upgrade = message("[3002][A firmware upgrade is in progress (connection refused).]")
+    assert second_control_connection_refused(requirement, "", upgrade, True, refusal=3002) == []
+    (finding,) = second_control_connection_refused(
+        requirement, "", message("[3000][Connected]"), True, refusal=3002
+    )
+    assert "[3002]" in finding.expected
+
+
+def test_a_setting_that_reads_back_the_value_set_passes(specs: SpecSet) -> None:
+    set_joint_vel = specs.commands["SetJointVel"]
+    assert setting_reads_back(set_joint_vel, ["12.5"], ["12.500000"]) == []
+
+
+def test_a_setting_that_reads_back_another_value_or_nothing_is_a_deviation(specs: SpecSet) -> None:
+    set_joint_vel = specs.commands["SetJointVel"]
+    (other,) = setting_reads_back(set_joint_vel, ["12.5"], ["25"])
+    assert isinstance(other, Deviation) and other.requirement == "CMD-SetJointVel"
+    (unread,) = setting_reads_back(set_joint_vel, ["12.5"], None)
+    assert unread.observed == "no readable reply"
