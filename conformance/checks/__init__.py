@@ -37,7 +37,13 @@ from conformance.checks._monitoring import (
     state_change_reported,
     timestamps_monotonic,
 )
-from conformance.checks._motion import checkpoint_reported, eob_eom_conformance, position_reached
+from conformance.checks._motion import (
+    checkpoint_reported,
+    eob_eom_conformance,
+    motion_not_answered,
+    position_reached,
+    queued_setting_in_order,
+)
 from conformance.checks._observed import (
     CONTROL,
     MONITORING,
@@ -151,6 +157,7 @@ __all__ = [
     "message_not_sent",
     "messages_of",
     "monitoring_period_conformance",
+    "motion_not_answered",
     "no_blanks_on_monitoring_port",
     "observe_stream",
     "overlong_command_rejected",
@@ -160,6 +167,7 @@ __all__ = [
     "port_name",
     "position_reached",
     "precondition_refusal",
+    "queued_setting_in_order",
     "refused_during_step",
     "refused_in_error_mode",
     "registered_checks",

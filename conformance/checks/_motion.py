@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 
 from conformance.checks._findings import Deviation, Finding
 from conformance.checks._registry import check
@@ -182,6 +182,89 @@ def position_reached(
             expected=f"position ({wanted}) ± {tolerance:g}",
             observed=str(reported),
             message=f"the robot did not reach the target (largest error {max(errors):g})",
+            transcript=transcript,
+        )
+    ]
+
+
+#: A pose that has not moved reads back within this (mm, degrees: the readbacks' rounding).
+UNMOVED_TOLERANCE = 0.001
+#: A pose shifted by a TRF change reads back within this of the shift (MC › SetTrf).
+POSE_TOLERANCE = 0.01
+
+
+def _same_pose(a: Sequence[float], b: Sequence[float]) -> bool:
+    return len(a) == len(b) and all(abs(x - y) <= UNMOVED_TOLERANCE for x, y in zip(a, b, strict=True))
+
+
+@check(judges=("PROTO-*", "CMD-*"))
+def queued_setting_in_order(
+    requirement: str,
+    start: Sequence[float],
+    while_paused: Sequence[float],
+    after: Sequence[float],
+    z_shift_mm: float,
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """A queued setting takes effect when the queue reaches it: not before the motion queued ahead of it.
+
+    §3.1.4: queued commands "are executed in the order they are received", after the motion before
+    them. A SetTrf(…, z + ``z_shift_mm``) queued behind a paused MoveJoints leaves the TCP pose
+    (GetRtCartPos) at ``start`` while paused, and moves it by ``z_shift_mm`` along z once resumed.
+    """
+    findings: list[Finding] = []
+    if not _same_pose(while_paused, start):
+        findings.append(
+            Deviation(
+                requirement=requirement,
+                expected=f"TCP pose still {list(start)} while the queued SetTrf waits behind the paused "
+                "motion",
+                observed=f"{list(while_paused)}",
+                message="a queued setting took effect before the motion queued ahead of it",
+                transcript=transcript,
+            )
+        )
+    shifted = len(after) >= 3 and len(start) >= 3
+    if not shifted or (
+        abs(abs(after[2] - start[2]) - z_shift_mm) > POSE_TOLERANCE
+        or abs(after[0] - start[0]) > POSE_TOLERANCE
+        or abs(after[1] - start[1]) > POSE_TOLERANCE
+    ):
+        findings.append(
+            Deviation(
+                requirement=requirement,
+                expected=f"TCP pose {list(start)} shifted {z_shift_mm:g} mm along z once the queue reached "
+                "SetTrf",
+                observed=f"{list(after)}",
+                message="the queued SetTrf did not take effect when the queue reached it",
+                transcript=transcript,
+            )
+        )
+    return findings
+
+
+@check(judges=("PROTO-*", "CMD-*"))
+def motion_not_answered(
+    requirement: str,
+    received: Sequence[RobotMessage],
+    asynchronous: Collection[int],
+    transcript: tuple[TranscriptEntry, ...] = (),
+) -> list[Finding]:
+    """An accepted motion command gets no reply of its own (only events: checkpoints, EOB, EOM …).
+
+    §3.2.2: "motion commands … do not return a response" when accepted; §3.1.4: they are queued.
+    ``received`` is everything up to the barrier after the command; ``asynchronous`` the codes the robot
+    sends on its own there.
+    """
+    replies = [message for message in received if message.code not in asynchronous]
+    if not replies:
+        return []
+    return [
+        Deviation(
+            requirement=requirement,
+            expected="no reply to an accepted motion command",
+            observed=str(replies[0]),
+            message="a motion command got a reply",
             transcript=transcript,
         )
     ]

@@ -20,6 +20,7 @@ from conformance.checks import (
     overlong_command_rejected,
     reply_as_documented,
     second_control_connection_refused,
+    sequence_step_conformance,
     status_after_command,
     syntax_error_rejected,
     unknown_command_rejected,
@@ -40,6 +41,10 @@ FIRST_MESSAGE_WAIT_S = WAIT_SECONDS[Wait.FIRST_MESSAGE]
 UNKNOWN_COMMAND = "MecaConformanceNoSuchCommand()"
 #: §3.1.3 / Table 1 [1002]: a parenthesis omitted (GetJointLimits runs in any state, changes nothing).
 SYNTAX_ERROR = "GetJointLimits(1"
+
+
+#: Table 3: [2230][t] closes each monitoring cycle.
+END_OF_CYCLE = 2230
 
 
 def _raw_control(driver: Driver) -> ControlChannel:
@@ -232,14 +237,8 @@ def second_control_case(specs: SpecSet) -> Case:
             if _first_message(probe, driver.wait_s(FIRST_MESSAGE_WAIT_S)) is None:
                 raise LinkError(f"the endpoint stopped answering altogether ({observed})")
             probe.close()
-        driver.report(
-            Deviation(
-                requirement=single,
-                expected="the first control connection keeps working",
-                observed=observed,
-                message="the first control connection stopped answering after a second one was attempted",
-            )
-        )
+        sent = "GetStatusRobot() on the first control connection after a second one was attempted"
+        driver.judge(reply_as_documented, single, sent, answer, {2007})
 
     return make_case(
         specs,
@@ -265,17 +264,10 @@ def multiple_monitoring_case(specs: SpecSet) -> Case:
                 )
             except DeadlineExceeded:
                 messages = monitor.messages
-                codes = sorted({m.code for m in messages if m.code is not None})
-                driver.report(
-                    Deviation(
-                        requirement=requirement,
-                        expected="each monitoring connection gets the banner and the periodic stream",
-                        observed=f"connection {index} of 3 received codes {codes}",
-                        message="one of several simultaneous monitoring connections is not served",
-                    )
-                )
-            else:
-                del messages
+            served = messages_of(messages)
+            step = f"monitoring connection {index} of 3 at once: the banner and two cycles"
+            expected = [ExpectedMessage(3000), ExpectedMessage(END_OF_CYCLE), ExpectedMessage(END_OF_CYCLE)]
+            driver.judge(sequence_step_conformance, expected, served, True, requirement, step)
 
     return make_case(
         specs,

@@ -9,7 +9,6 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
-    Deviation,
     ExpectedMessage,
     error_mode_entered,
     message_not_sent,
@@ -98,27 +97,16 @@ def joint_limit_enters(driver: Driver) -> None:
         target[0] = current[0] + step
         mark = driver.control.mark()
         exchange = driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in target) + ")")
-        code = exchange.code
-        if code != 1007:
+        reply = exchange.message
+        if exchange.code != 1007:
             # Checked when the move executes (Table 1; MC › MoveJoints): the error may come later.
-            try:
-                code = driver.wait_for({1007}, since=mark, timeout=REPLY_WAIT_S).code
-            except DeadlineExceeded:
-                pass
-        spec = specs.codes.get(code) if code is not None else None
-        if code != 1007 or spec is None:
-            command = specs.commands["MoveJoints"]
-            driver.report(
-                Deviation(
-                    requirement=command.id,
-                    expected="[1007] for a target outside the user joint limits",
-                    observed=str(exchange.message) if exchange.message else "no reply",
-                    message="a MoveJoints beyond the user joint limits was not refused with [1007]",
-                    transcript=exchange.transcript,
-                )
-            )
-            spec = specs.codes[1007]
-        driver.judge(error_mode_entered, spec, driver.status_message(), code == 1007)
+            with contextlib.suppress(DeadlineExceeded):
+                reply = driver.wait_for({1007}, since=mark, timeout=REPLY_WAIT_S).message
+        beyond = "MoveJoints beyond the user joint limits"
+        command = specs.commands["MoveJoints"]
+        driver.judge(reply_as_documented, command.id, beyond, reply, {1007}, exchange.transcript)
+        refused = reply is not None and reply.code == 1007
+        driver.judge(error_mode_entered, specs.codes[1007], driver.status_message(), refused)
     finally:
         driver.known_state(activated=False)
         driver.exchange(f"SetJointLimitsCfg({previous_cfg})")

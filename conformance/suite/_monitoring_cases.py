@@ -7,20 +7,23 @@ deadline, never for a fixed time.
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
-    Deviation,
+    ExpectedMessage,
     cycle_timestamps,
     enabled_set_reported,
     end_of_cycle_last,
+    message_not_sent,
     messages_of,
     monitoring_period_conformance,
     no_blanks_on_monitoring_port,
     periodic_set_conformance,
     sent_on_documented_port,
+    sequence_step_conformance,
     status_change_announced,
     timestamps_monotonic,
     values_of,
@@ -139,16 +142,9 @@ def state_on_connect_case(specs: SpecSet) -> Case:
         monitor = ctx.open_monitor()
         received = collect_cycles(driver, monitor, 1, since=0)
         _judge_stream(driver, received)
-        codes = [m.code for m in received]
-        if 2007 not in codes:
-            driver.report(
-                Deviation(
-                    requirement=requirement,
-                    expected="[3000] and the status [2007] before or with the first cycle",
-                    observed=f"codes {codes[:20]}",
-                    message="a new monitoring connection did not get the robot's initial state",
-                )
-            )
+        status = [ExpectedMessage(2007)]
+        step = "a new monitoring connection, up to its first complete cycle"
+        driver.judge(sequence_step_conformance, status, messages_of(received), True, requirement, step)
 
     return make_case(
         specs,
@@ -371,17 +367,11 @@ def events_case(specs: SpecSet) -> Case:
         mark = monitor.mark()
         driver.clear_motion()
         try:
-            try:
+            with contextlib.suppress(DeadlineExceeded):
                 monitor.wait_for({2044}, timeout=driver.wait_s(EVENT_WAIT_S), since=mark)
-            except DeadlineExceeded:
-                driver.report(
-                    Deviation(
-                        requirement=requirement,
-                        expected="[2044][The motion was cleared.] on the monitoring port",
-                        observed="no [2044]",
-                        message="ClearMotion was not announced on the monitoring port",
-                    )
-                )
+            cleared = messages_of(monitor.since(mark))
+            step = "ClearMotion, on the monitoring port"
+            driver.judge(sequence_step_conformance, [ExpectedMessage(2044)], cleared, True, requirement, step)
         finally:
             driver.resume()
 
@@ -426,17 +416,12 @@ def control_copy_case(specs: SpecSet) -> Case:
         # Off again: after the reply, a full monitoring cycle later, nothing periodic on control.
         mark = control.mark()
         collect_cycles(driver, monitor, 3)
-        window = driver.barrier(mark)
-        late = [m for m in window if m.code == END_OF_CYCLE]
-        if len(late) > 1:
-            driver.report(
-                Deviation(
-                    requirement=requirement,
-                    expected="no periodic data on the control port after SetCtrlPortMonitoring(0)",
-                    observed=f"{len(late)} [2230] on the control port",
-                    message="the copy of the monitoring stream did not stop",
-                )
-            )
+        # One [2230] may already be on its way when the reply comes: a second one means the copy goes on.
+        late = messages_of(driver.barrier(mark))
+        cycle_ends = [i for i, m in enumerate(late) if m.code == END_OF_CYCLE]
+        after_first = late[cycle_ends[0] + 1 :] if cycle_ends else []
+        off = "on the control port after SetCtrlPortMonitoring(0) and one more cycle"
+        driver.judge(message_not_sent, [ExpectedMessage(END_OF_CYCLE)], after_first, requirement, off)
 
     return make_case(
         specs,

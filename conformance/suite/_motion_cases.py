@@ -13,7 +13,6 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
-    Deviation,
     ExpectedMessage,
     Note,
     checkpoint_reported,
@@ -21,8 +20,11 @@ from conformance.checks import (
     floats_of,
     message_not_sent,
     messages_of,
+    motion_not_answered,
     position_reached,
+    queued_setting_in_order,
     sequence_step_conformance,
+    setting_value_conforms,
     status_after_command,
     values_of,
 )
@@ -228,15 +230,6 @@ def queued_setting_waits(driver: Driver, planner: MotionPlanner) -> None:
         mark = driver.control.mark()
         driver.exchange(f"SetCheckpoint({number})")
         while_paused = planner.pose()
-        if not _close(while_paused, start):
-            driver.report(
-                Deviation(
-                    requirement=requirement,
-                    expected=f"TCP pose still {start} while the queued SetTrf waits behind the paused motion",
-                    observed=f"{while_paused}",
-                    message="a queued setting took effect before the motion queued ahead of it",
-                )
-            )
         driver.resume()
         driver.wait_for(
             lambda r: r.code == 3030 and (r.body or "").strip() == str(number),
@@ -244,16 +237,7 @@ def queued_setting_waits(driver: Driver, planner: MotionPlanner) -> None:
             timeout=MOTION_WAIT_S,
         )
         after = planner.pose()
-        shift = abs(after[2] - start[2])
-        if abs(shift - 5.0) > 0.01 or abs(after[0] - start[0]) > 0.01 or abs(after[1] - start[1]) > 0.01:
-            driver.report(
-                Deviation(
-                    requirement=requirement,
-                    expected=f"TCP pose {start} shifted 5 mm along z once the queue reached SetTrf",
-                    observed=f"{after}",
-                    message="the queued SetTrf did not take effect when the queue reached it",
-                )
-            )
+        driver.judge(queued_setting_in_order, requirement, start, while_paused, after, 5.0)
     finally:
         driver.known_state(activated=True)
         driver.exchange("SetTrf(" + ",".join(number_text(v) for v in trf) + ")")
@@ -272,16 +256,9 @@ def instantaneous_setting_immediate(driver: Driver, planner: MotionPlanner) -> N
         driver.exchange(f"SetCheckpoint({number})")
         driver.exchange(f"SetTimeScaling({wanted})")
         read = driver.exchange("GetTimeScaling()").message
-        value = floats_of(read) if read is not None and read.code == 2015 else None
-        if not value or abs(value[0] - float(wanted)) > 1e-6:
-            driver.report(
-                Deviation(
-                    requirement=requirement,
-                    expected=f"time scaling {wanted} at once, although motion is queued and paused",
-                    observed=str(read),
-                    message="an instantaneous command waited for the motion queue",
-                )
-            )
+        value = values_of(read) if read is not None and read.code == 2015 else None
+        at_once = "at once, although motion is queued and paused"
+        driver.judge(setting_value_conforms, requirement, "GetTimeScaling", [wanted], value, at_once)
     finally:
         driver.exchange(f"SetTimeScaling({previous})")
         driver.known_state(activated=True)
@@ -290,17 +267,8 @@ def instantaneous_setting_immediate(driver: Driver, planner: MotionPlanner) -> N
 def no_success_reply(driver: Driver, planner: MotionPlanner) -> None:
     requirement = "PROTO-MOTION-NO-SUCCESS-REPLY"
     exchange = driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joints()) + ")")
-    replies = [m for m in exchange.messages if m.code is not None and m.code not in ASYNCHRONOUS_CODES]
-    if replies:
-        driver.report(
-            Deviation(
-                requirement=requirement,
-                expected="no reply to an accepted motion command",
-                observed=str(replies[0].message),
-                message="a motion command got a non-error reply",
-                transcript=exchange.transcript,
-            )
-        )
+    received = exchange.robot_messages()
+    driver.judge(motion_not_answered, requirement, received, ASYNCHRONOUS_CODES, exchange.transcript)
     planner.checkpoint()
 
 
@@ -308,10 +276,6 @@ def _frame(driver: Driver, request: str, code: int) -> list[float] | None:
     reply = driver.exchange(request).message
     values = floats_of(reply) if reply is not None and reply.code == code else None
     return values[:4] if values is not None and len(values) >= 4 else None
-
-
-def _close(a: list[float], b: list[float]) -> bool:
-    return all(abs(x - y) <= 0.001 for x, y in zip(a, b, strict=True))
 
 
 def motion_cases(specs: SpecSet) -> list[Case]:

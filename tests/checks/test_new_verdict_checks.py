@@ -15,6 +15,8 @@ from conformance.checks import (
     command_answered,
     joint_positions_within_limits,
     message_not_sent,
+    motion_not_answered,
+    queued_setting_in_order,
     refused_during_step,
     reply_as_documented,
     reply_for_argument,
@@ -188,3 +190,26 @@ def test_a_setting_that_reads_back_another_value_or_nothing_is_a_deviation(specs
     assert isinstance(other, Deviation) and other.requirement == "CMD-SetJointVel"
     (unread,) = setting_reads_back(set_joint_vel, ["12.5"], None)
     assert unread.observed == "no readable reply"
+
+
+def test_a_queued_setrf_that_waits_for_the_motion_ahead_of_it_passes() -> None:
+    start = [100.0, 50.0, 20.0, 0.0]
+    after = [100.0, 50.0, 15.0, 0.0]
+    assert queued_setting_in_order("PROTO-QUEUED", start, list(start), after, 5.0) == []
+
+
+def test_a_queued_setrf_applied_early_or_never_is_a_deviation() -> None:
+    start = [100.0, 50.0, 20.0, 0.0]
+    early = [100.0, 50.0, 15.0, 0.0]
+    (before,) = queued_setting_in_order("PROTO-QUEUED", start, early, early, 5.0)
+    assert "before the motion queued ahead of it" in before.message
+    (never,) = queued_setting_in_order("PROTO-QUEUED", start, start, start, 5.0)
+    assert isinstance(never, Deviation) and never.requirement == "PROTO-QUEUED"
+
+
+def test_a_motion_command_with_only_events_passes_and_with_a_reply_is_a_deviation() -> None:
+    events = [message("[3030][4]"), message("[3012][End of block.]")]
+    assert motion_not_answered("PROTO-MOTION-NO-SUCCESS-REPLY", events, {3030, 3012}) == []
+    answered = [*events, message("[2085][Command successful.]")]
+    (finding,) = motion_not_answered("PROTO-MOTION-NO-SUCCESS-REPLY", answered, {3030, 3012})
+    assert finding.observed == "[2085][Command successful.]"
