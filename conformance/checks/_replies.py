@@ -417,17 +417,29 @@ def equivalent_reply(
     reference: RobotMessage | None,
     reply: RobotMessage | None,
     transcript: tuple[TranscriptEntry, ...] = (),
+    same_values: bool = False,
 ) -> list[Finding]:
     """A variant form of a command (silent prefix, end-line terminator, no parentheses) gets the same reply.
 
     §3.1.3: the '-' prefix only asks the robot not to log the command; §3: an end-line may replace the
-    NUL. The reply code must equal the canonical form's, and return values must have the same shape.
+    NUL; arguments are "separated by commas and spaces (optional)". The reply code must equal the
+    canonical form's, and return values must have the same shape; with ``same_values`` (a variant that
+    must do exactly the same, e.g. a blank after a comma) the values themselves, blanks aside.
     """
     if reference is None:
         raise ValueError("the canonical form got no reply: the suite cannot compare")
-    if reply is not None and reply.code == reference.code:
-        if _shape(reply) == _shape(reference):
+    if reply is not None and reply.code == reference.code and _shape(reply) == _shape(reference):
+        if not same_values or reply.body.replace(" ", "") == reference.body.replace(" ", ""):
             return []
+        return [
+            Deviation(
+                requirement=requirement,
+                expected=str(reference),
+                observed=str(reply),
+                message=f"{variant} changed what the command did",
+                transcript=transcript,
+            )
+        ]
     return [
         Deviation(
             requirement=requirement,

@@ -9,7 +9,6 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
-    Deviation,
     ExpectedMessage,
     Note,
     banner_received,
@@ -472,18 +471,8 @@ def argument_blanks_case(specs: SpecSet) -> Case:
                 reference.message,
                 observed.message,
                 observed.transcript,
+                same_values=True,
             )
-            if observed.message is not None and reference.message is not None:
-                if observed.message.body.replace(" ", "") != reference.message.body.replace(" ", ""):
-                    driver.report(
-                        Deviation(
-                            requirement=requirement,
-                            expected=str(reference.message),
-                            observed=str(observed.message),
-                            message="a blank after a comma changed what the command did",
-                            transcript=observed.transcript,
-                        )
-                    )
         finally:
             driver.exchange(f"SetRealTimeMonitoring({previous.replace(' ', '')})")
 

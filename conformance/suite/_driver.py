@@ -22,12 +22,14 @@ from conformance.checks import (
     check_selection,
     generic_codes,
     payload_conforms,
+    reply_as_documented,
+    setting_value_conforms,
     soften_open,
     values_of,
 )
 from conformance.engine import WAIT_SECONDS, BarrierMode, SuiteError, Wait
 from conformance.engine._wording import shown_message
-from conformance.protocol import RobotMessage
+from conformance.protocol import RobotMessage, parse_float
 from conformance.transcript import TranscriptEntry
 from conformance.transport import DeadlineExceeded, ReceivedMessage
 
@@ -128,17 +130,27 @@ def _activated(wanted: bool) -> Callable[[dict[str, int]], bool]:
     return lambda values: values.get("as") == (1 if wanted else 0)
 
 
-def _same_values(before: Sequence[str], after: Sequence[str]) -> bool:
-    """Two readbacks of one setting agree: the same numbers (to 1e-4, the readback's rounding), or the
-    same text where a field is not a number. Only the fields both have are compared."""
-    for old, new in zip(before, after, strict=False):
-        try:
-            if abs(float(old) - float(new)) > 1e-4 * max(1.0, abs(float(old))):
-                return False
-        except ValueError:
-            if old.strip() != new.strip():
-                return False
-    return True
+def _selection_of(options: object) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """``checks`` and ``exclude_checks`` of the run's options. ``analyze`` judges a capture through an
+    offline context whose options carry ``checks`` only, as one comma-separated expression."""
+
+    def names(value: object) -> tuple[str, ...]:
+        if isinstance(value, str):
+            return tuple(item.strip() for item in value.split(",") if item.strip())
+        return tuple(str(item) for item in value) if isinstance(value, tuple | list) else ()
+
+    return names(getattr(options, "checks", None)), names(getattr(options, "exclude_checks", None))
+
+
+def _readback_tolerance(values: Sequence[str]) -> float:
+    """How far two readbacks of one setting may differ: 1e-4 of the largest value (at least 1e-4), the
+    readback's rounding."""
+    largest = 1.0
+    for value in values:
+        number = parse_float(value)
+        if number is not None:
+            largest = max(largest, abs(number))
+    return 1e-4 * largest
 
 
 def _leading_status(message: RobotMessage) -> dict[str, int]:
@@ -158,8 +170,7 @@ class Driver:
     def __init__(self, ctx: CaseContext) -> None:
         self.ctx = ctx
         self.specs: SpecSet = ctx.specs
-        options = ctx.options
-        self._selection = check_selection(options.checks, options.exclude_checks)
+        self._selection = check_selection(*_selection_of(ctx.options))
 
     # ------------------------------------------------------------------ time
     def wait_s(self, seconds: float = REPLY_WAIT_S) -> float:
@@ -183,14 +194,26 @@ class Driver:
         """
         if not self.check_selected(check.name):
             return []
-        found = check(*args, **kwargs)
-        stray = sorted({f.requirement for f in found if not check.judges_requirement(f.requirement)})
-        if stray:
-            raise SuiteError(f"check {check.name} reported on {', '.join(stray)}, which it does not judge")
-        findings = [self._open_command(f) for f in soften_open(found, self.specs.requirements)]
+        findings = self._apply(check, check(*args, **kwargs))
         if findings:
             self.ctx.report(*findings)
         return findings
+
+    def judge_once(self, key: str, check: Check[P], *args: P.args, **kwargs: P.kwargs) -> list[Finding]:
+        """As :meth:`judge`, for a path many cases share (set-ups, the barrier): what the check finds is
+        reported the first time only, under ``key``, for the whole run."""
+        if not self.check_selected(check.name) or self.ctx.memory.seen(key):
+            return []
+        findings = self._apply(check, check(*args, **kwargs))
+        if findings:
+            self.ctx.report_once(key, *findings)
+        return findings
+
+    def _apply(self, check: Check[P], found: list[Finding]) -> list[Finding]:
+        stray = sorted({f.requirement for f in found if not check.judges_requirement(f.requirement)})
+        if stray:
+            raise SuiteError(f"check {check.name} reported on {', '.join(stray)}, which it does not judge")
+        return [self._open_command(f) for f in soften_open(found, self.specs.requirements)]
 
     def check_selected(self, name: str) -> bool:
         """True when the run's check selection (``--checks`` / ``--exclude-checks``) includes ``name``."""
@@ -324,16 +347,11 @@ class Driver:
                 self._answers_no_command(silence)
             fallback = BarrierMode.REPLY
         self.ctx.memory.barrier = fallback
-        self.ctx.report_once(
-            "barrier-SyncCmdQueue",
-            Deviation(
-                requirement="CMD-SyncCmdQueue",
-                expected=silence.awaited,
-                observed=f"nothing within {silence.timeout:g} s, while the endpoint answers other commands; "
-                f"the run falls back to the barrier {fallback.value}",
-                message="SyncCmdQueue(n) is not answered with [2097][n] (RC › SyncCmdQueue)",
-            ),
+        sent = (
+            f"SyncCmdQueue(n) (nothing within {silence.timeout:g} s, while the endpoint answers other "
+            f"commands; the run falls back to the barrier {fallback.value})"
         )
+        self.judge_once("barrier-SyncCmdQueue", reply_as_documented, "CMD-SyncCmdQueue", sent, None, {2097})
 
     def _answers_no_command(self, silence: DeadlineExceeded) -> NoReturn:
         """Neither SyncCmdQueue nor GetStatusRobot is answered: if the endpoint is alive all the same
@@ -505,16 +523,9 @@ class Driver:
                 goal, requirement, f"{text} answered {expected} and reaching '{goal}'",
                 f"reply {observed}; status then {_status_text(values)}",
             )  # fmt: skip
-        if reply is None or reply.code not in success:
-            self.ctx.report_once(
-                f"setup-reply:{requirement}",
-                Deviation(
-                    requirement=requirement,
-                    expected=f"{expected} in reply to {text}",
-                    observed=f"{observed} (the robot reached '{goal}' all the same)",
-                    message=f"{text} during a set-up was not answered as documented",
-                ),
-            )
+        sent = f"{text} during a set-up (the robot reached '{goal}' all the same)"
+        answer = reply.message if reply is not None else None
+        self.judge_once(f"setup-reply:{requirement}", reply_as_documented, requirement, sent, answer, success)
         return values
 
     def activate(self) -> dict[str, int]:
@@ -599,14 +610,16 @@ class Driver:
         # Judged by state, as the other set-ups: the setting must read back as it was, or every later
         # case runs on a setting it did not choose. Said once per setter for the run.
         after = self.read_setting(setter, args)
-        if after is not None and not _same_values(values, after):
-            self.ctx.report_once(
+        if after is not None:
+            restored = f"after {setter.name}({','.join(args)}) put it back (later cases run on it)"
+            tolerance = _readback_tolerance(values)
+            self.judge_once(
                 f"restore:{setter.name}",
-                Deviation(
-                    requirement=setter.id,
-                    expected=f"{setter.readback} reads back {','.join(values)} after "
-                    f"{setter.name}({','.join(args)})",
-                    observed=",".join(after),
-                    message="restoring a setting did not hold: later cases run on another value",
-                ),
+                setting_value_conforms,
+                setter.id,
+                setter.readback or setter.name,
+                list(values),
+                after,
+                restored,
+                tolerance,
             )

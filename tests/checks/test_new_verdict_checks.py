@@ -13,6 +13,7 @@ from conformance.checks import (
     Note,
     activation_refused,
     command_answered,
+    equivalent_reply,
     joint_positions_within_limits,
     message_not_sent,
     motion_not_answered,
@@ -213,3 +214,18 @@ def test_a_motion_command_with_only_events_passes_and_with_a_reply_is_a_deviatio
     answered = [*events, message("[2085][Command successful.]")]
     (finding,) = motion_not_answered("PROTO-MOTION-NO-SUCCESS-REPLY", answered, {3030, 3012})
     assert finding.observed == "[2085][Command successful.]"
+
+
+def test_a_blank_after_a_comma_that_changes_the_values_is_a_deviation() -> None:
+    reference = message("[2117][2200,2201]")
+    assert (
+        equivalent_reply(
+            "PROTO-COMMAND-SYNTAX", "a blank", reference, message("[2117][2200, 2201]"), same_values=True
+        )
+        == []
+    )
+    (finding,) = equivalent_reply(
+        "PROTO-COMMAND-SYNTAX", "a blank", reference, message("[2117][2200,2202]"), same_values=True
+    )
+    assert "changed what the command did" in finding.message
+    assert equivalent_reply("PROTO-COMMAND-SYNTAX", "a blank", reference, message("[2117][2200,2202]")) == []

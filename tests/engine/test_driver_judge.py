@@ -8,7 +8,14 @@ from typing import Any
 
 import pytest
 
-from conformance.checks import Check, Deviation, Finding, payload_conforms, reply_code_documented
+from conformance.checks import (
+    Check,
+    Deviation,
+    Finding,
+    payload_conforms,
+    reply_as_documented,
+    reply_code_documented,
+)
 from conformance.checks import _registry as registry
 from conformance.engine import RunOptions, SuiteError
 from conformance.protocol import parse_message
@@ -67,3 +74,26 @@ def test_a_finding_on_a_requirement_the_check_does_not_judge_is_the_suites_error
     with pytest.raises(SuiteError, match="stray_check reported on PROTO-BANNER"):
         driver.judge(check)
     assert reported == []
+
+
+def test_judge_once_reports_a_shared_paths_finding_the_first_time_only(specs: SpecSet) -> None:
+    from conformance.engine._memory import RunMemory
+
+    reported: list[Finding] = []
+    memory = RunMemory()
+
+    def report_once(key: str, *findings: Finding) -> bool:
+        if not memory.first_time(key):
+            return False
+        reported.extend(findings)
+        return True
+
+    ctx = SimpleNamespace(
+        specs=specs, options=RunOptions(), report=reported.extend, report_once=report_once, memory=memory
+    )
+    driver = Driver(ctx)  # type: ignore[arg-type]
+    for _ in range(3):
+        driver.judge_once(
+            "setup-reply:CMD-ActivateRobot", reply_as_documented, "CMD-ActivateRobot", "x", None, {2000}
+        )
+    assert [f.requirement for f in reported] == ["CMD-ActivateRobot"]
