@@ -19,6 +19,7 @@ from conformance.checks._enforcement import (
 )
 from conformance.checks._findings import Deviation, Finding, Note, locate, merge_findings
 from conformance.checks._listing import checks_lines, checks_listing, checks_main
+from conformance.checks._liveness import monitoring_port_served, silence_while_alive
 from conformance.checks._messages import (
     message_framing,
     message_grammar,
@@ -157,6 +158,7 @@ __all__ = [
     "message_not_sent",
     "messages_of",
     "monitoring_period_conformance",
+    "monitoring_port_served",
     "motion_not_answered",
     "no_blanks_on_monitoring_port",
     "observe_stream",
@@ -183,6 +185,7 @@ __all__ = [
     "sequence_step_conformance",
     "setting_reads_back",
     "setting_value_conforms",
+    "silence_while_alive",
     "soften_open",
     "split_cycles",
     "state_change_reported",

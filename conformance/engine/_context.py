@@ -8,6 +8,8 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, NoReturn
 
 from conformance.checks._findings import Deviation, Finding, Note, locate
+from conformance.checks._liveness import monitoring_port_served
+from conformance.checks._registry import check_enabled, check_selection
 from conformance.engine._case import CaseBlocked, CaseDeadlineExceeded, SkipCase, SuiteError
 from conformance.engine._channels import ChannelFactory
 from conformance.engine._guard import MotionGuard
@@ -344,15 +346,11 @@ class CaseContext:
         alive = self.probe_alive()
         if alive is None:
             raise error
-        self.report_once(
-            "monitor-port",
-            Deviation(
-                requirement="PROTO-MONITOR-PORT",
-                expected=f"a connection to the monitoring port {self.target.monitor_port}",
-                observed=f"{error}; yet the endpoint is alive: {alive}",
-                message="the monitoring port refuses connections while the control port answers",
-            ),
-        )
+        selection = check_selection(self.options.checks, self.options.exclude_checks)
+        if check_enabled(monitoring_port_served.name, selection):
+            self.report_once(
+                "monitor-port", *monitoring_port_served(self.target.monitor_port, str(error), alive)
+            )
         self.block(
             MONITOR_PORT_GOAL, "PROTO-MONITOR-PORT", f"the monitoring port refuses connections ({error})"
         )

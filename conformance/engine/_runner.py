@@ -20,7 +20,9 @@ from dataclasses import dataclass, field, replace
 from datetime import UTC, datetime
 from typing import TYPE_CHECKING, Any, Protocol
 
-from conformance.checks._findings import Deviation, merge_findings
+from conformance.checks._findings import merge_findings
+from conformance.checks._liveness import silence_while_alive
+from conformance.checks._registry import check_enabled, check_selection
 from conformance.engine._baseline import Baseline
 from conformance.engine._case import (
     VERDICT_OUTCOMES,
@@ -416,16 +418,13 @@ class Runner:
             reason = f"{_error_reason(silence)}; the endpoint did not answer the liveness probe either"
             return self._result(case, Outcome.ERROR, started, mark, context, reason, detail)
         requirement = silence.requirement or (case.requirements[0] if case.requirements else case.id)
-        context.report(
-            Deviation(
-                requirement=requirement,
-                expected=f"{silence.awaited} within {silence.timeout:g} s",
-                observed=f"nothing came; the endpoint is alive: {alive}",
-                message=f"expected {silence.awaited} within {silence.timeout:g} s; nothing came; the "
-                f"endpoint "
-                "answered the liveness probe",
-            )
-        )
+        if not check_enabled(
+            silence_while_alive.name, check_selection(self.options.checks, self.options.exclude_checks)
+        ):
+            # Never a pass for what was not judged: the silence stays the suite's open question.
+            reason = f"{_error_reason(silence)}; not judged: the check {silence_while_alive.name} is left out"
+            return self._result(case, Outcome.ERROR, started, mark, context, reason, detail)
+        context.report(*silence_while_alive(requirement, silence.awaited, silence.timeout, alive))
         return self._verdict(case, started, mark, context)
 
     def _verdict(self, case: Case, started: float, mark: int, context: CaseContext) -> CaseResult:

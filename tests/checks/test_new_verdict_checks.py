@@ -16,6 +16,7 @@ from conformance.checks import (
     equivalent_reply,
     joint_positions_within_limits,
     message_not_sent,
+    monitoring_port_served,
     motion_not_answered,
     queued_setting_in_order,
     refused_during_step,
@@ -23,6 +24,7 @@ from conformance.checks import (
     reply_for_argument,
     second_control_connection_refused,
     setting_reads_back,
+    silence_while_alive,
     state_change_reported,
 )
 from conformance.spec import SpecSet, load_specs
@@ -229,3 +231,16 @@ def test_a_blank_after_a_comma_that_changes_the_values_is_a_deviation() -> None:
     )
     assert "changed what the command did" in finding.message
     assert equivalent_reply("PROTO-COMMAND-SYNTAX", "a blank", reference, message("[2117][2200,2202]")) == []
+
+
+def test_silence_is_a_deviation_only_when_the_endpoint_answers_the_liveness_probe() -> None:
+    (finding,) = silence_while_alive("CMD-GetJointVel", "[2152]", 5.0, "[2007][1,1,0,0,0,1,0]")
+    assert isinstance(finding, Deviation) and finding.requirement == "CMD-GetJointVel"
+    assert "alive" in finding.observed
+    assert silence_while_alive("CMD-GetJointVel", "[2152]", 5.0, None) == []
+
+
+def test_a_refused_monitoring_port_is_a_deviation_only_while_the_control_port_answers() -> None:
+    (finding,) = monitoring_port_served(10001, "connection refused", "[3000][Connected]")
+    assert finding.requirement == "PROTO-MONITOR-PORT"
+    assert monitoring_port_served(10001, "connection refused", None) == []
