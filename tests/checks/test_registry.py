@@ -48,7 +48,7 @@ def test_every_required_check_is_registered_with_its_property() -> None:
 def test_a_selection_picks_names_and_globs_and_removes_exclusions() -> None:
     assert select_checks("payload_conforms") == {"payload_conforms"}
     assert "end_of_cycle_last" not in select_checks("-end_of_cycle_last")
-    assert select_checks("monitoring_*,-monitoring_period_conformance") == set()
+    assert select_checks("monitoring_*,-monitoring_period_conformance") == {"monitoring_port_served"}
     assert select_checks(None) == set(registered_checks())
 
 
