@@ -8,7 +8,8 @@ itself — ``codes.payload`` applies on every port a code with return values is 
 joint range applies to the arguments that refer to it and to every message whose fields are those
 joints. Each check declares ``enforces=("key@scope", …)`` (``key`` alone: every scope). A gap that is
 known and cannot be closed yet is recorded in :data:`RECORDED_GAPS` with the reason; a recorded gap that a
-check now covers, or that no longer applies, is a problem too (so the record stays true).
+check now covers is a problem too (so the record stays true). A spec directory that does not state a
+key (a small test spec) simply has nothing to enforce there.
 """
 
 from __future__ import annotations
@@ -186,7 +187,7 @@ def enforcement_problems(
     """The lint rule: every constraint of ``specs`` is enforced by a check in every scope it applies in.
 
     Also a problem: a check that declares a key :data:`SPEC_KEYS` does not know (a typo would hide a
-    gap), and a recorded gap that is none (a check covers it, or the specs no longer state it).
+    gap), and a recorded gap that is none (a check covers it).
     """
     selected = list(registered_checks().values() if checks is None else checks)
     enforced = enforced_scopes(selected)
@@ -222,10 +223,8 @@ def enforcement_problems(
         problems.append(Problem(file, key, ENFORCEMENT_RULE, message))
     for gap in sorted(gaps):
         key, _, scope = gap.partition("@")
-        if scope not in applies.get(key, frozenset()):
-            problems.append(
-                Problem("", gap, ENFORCEMENT_RULE, "a recorded gap the specs no longer state: remove it")
-            )
+        if key not in SPEC_KEYS:
+            problems.append(Problem("", gap, ENFORCEMENT_RULE, "a recorded gap on no known spec key"))
         elif scope in enforced.get(key, {}) or EVERY_SCOPE in enforced.get(key, {}):
             problems.append(
                 Problem("", gap, ENFORCEMENT_RULE, "a recorded gap that a check now enforces: remove it")

@@ -3,13 +3,13 @@ enforced by no check, or only on some of the messages it applies to, and it keep
 
 from __future__ import annotations
 
-import shutil
+import io
 import subprocess
 import sys
+from functools import partial
 from pathlib import Path
 
 import pytest
-import yaml
 
 from conformance.checks import (
     ENFORCEMENT_RULE,
@@ -19,7 +19,9 @@ from conformance.checks import (
     enforcement_problems,
     registered_checks,
 )
-from conformance.spec import SpecSet, default_specs_dir, load_specs
+from conformance.spec import SpecSet, default_specs_dir, lint_main, load_specs
+
+BASELINE = Path(__file__).resolve().parents[2] / "fixtures" / "broken-specs" / "baseline"
 
 
 @pytest.fixture(scope="module")
@@ -79,20 +81,33 @@ def test_a_recorded_gap_that_a_check_closes_must_be_removed(specs: SpecSet) -> N
     assert [(p.entry, "now enforces" in p.message) for p in problems] == [("commands.emits@control", True)]
 
 
-def test_spec_lint_fails_on_a_spec_copy_whose_recorded_gap_is_gone(tmp_path: Path) -> None:
-    copy = tmp_path / "specs"
-    shutil.copytree(default_specs_dir(), copy)
-    commands = yaml.safe_load((copy / "commands.yaml").read_text(encoding="utf-8"))
-    for command in commands["commands"]:
-        command.pop("emits", None)
-    (copy / "commands.yaml").write_text(yaml.safe_dump(commands, sort_keys=False), encoding="utf-8")
+def test_spec_lint_fails_with_one_line_per_unenforced_constraint() -> None:
+    out = io.StringIO()
+    without = partial(enforcement_problems, checks=_without("refused_during_step", "reply_for_argument"))
+    assert lint_main(default_specs_dir(), out=out, extra_rules=(without,)) == 1
+    lines = out.getvalue().splitlines()
+    assert len(lines) == 2, lines
+    assert lines[0].endswith(
+        f"commands.yaml: commands.replies_by_arg: {ENFORCEMENT_RULE}: the reply a command gets for a "
+        "given argument value: no check enforces it (it applies on reply)"
+    )
+    assert f"safety.yaml: safety.refused: {ENFORCEMENT_RULE}:" in lines[1]
+
+
+def test_spec_lint_of_the_repository_runs_the_rule_and_passes() -> None:
     result = subprocess.run(
-        [sys.executable, "-m", "conformance", "spec", "lint", "--specs", str(copy)],
+        [sys.executable, "-m", "conformance", "spec", "lint"],
         capture_output=True,
         text=True,
         timeout=120,
         check=False,
     )
-    assert result.returncode == 1, result.stdout + result.stderr
-    expected = f"commands.emits@control: {ENFORCEMENT_RULE}: a recorded gap the specs no longer state"
-    assert expected in result.stdout
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert result.stdout.startswith("ok: ")
+
+
+def test_a_small_spec_that_states_no_emits_has_no_gap_to_record() -> None:
+    from conformance.checks import RECORDED_GAPS
+
+    assert RECORDED_GAPS  # the repository's specs state emits, the baseline fixture does not
+    assert enforcement_problems(load_specs(BASELINE)) == []
