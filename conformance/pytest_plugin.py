@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 import pytest
 
 from conformance.app import CaseSession, ConfigError, RunConfig, UsageError, load_run_baseline, load_specs
+from conformance.app._config import names_option
 from conformance.engine import CASE_MARKERS, Baseline, Case, CaseResult, Outcome, Profile
 
 if TYPE_CHECKING:
@@ -40,8 +41,8 @@ OPTION_NAMES = {
     "max_duration_s": "--conformance-max-duration",
     "baseline": "--conformance-baseline",
     "specs_dir": "--conformance-specs",
-    "checks": "--checks",
-    "exclude_checks": "--exclude-checks",
+    "checks": "--conformance-checks",
+    "exclude_checks": "--conformance-exclude-checks",
 }
 _STATE = pytest.StashKey["_PluginState"]()
 _SUITE_DIRECTORY = pytest.StashKey[Path | None]()
@@ -74,6 +75,9 @@ def pytest_addoption(parser: pytest.Parser) -> None:
         help="also write report.json, junit.xml, pcap",
     )
     group.addoption("--conformance-specs", default=None, metavar="DIR", help="spec directory")
+    # Check selection, as `meca-conformance run --checks / --exclude-checks`.
+    group.addoption("--conformance-checks", default=None, metavar="NAME,…", help="apply only these checks")
+    group.addoption("--conformance-exclude-checks", default=None, metavar="NAME,…", help="leave checks out")
     group.addoption(
         "--conformance-suite",
         default=SUITE_PACKAGE,
@@ -102,6 +106,8 @@ def run_config(config: pytest.Config) -> RunConfig:
         max_duration_s=config.getoption("conformance_max_duration"),
         baseline=path("conformance_baseline"),
         specs_dir=path("conformance_specs"),
+        checks=names_option(config.getoption("conformance_checks")),
+        exclude_checks=names_option(config.getoption("conformance_exclude_checks")) or (),
     )
 
 

@@ -5,7 +5,7 @@ to the engine, which knows none of them. The front ends (``conformance.cli``, ``
 only map their options onto a :class:`RunConfig` and call in here.
 """
 
-from conformance.app._commands import analyze, emulate, spec_coverage, spec_lint
+from conformance.app._commands import analyze, emulate, list_checks, spec_coverage, spec_lint
 from conformance.app._config import ConfigError, RunConfig
 from conformance.app._emulator import UsageError, bundled_emulator
 from conformance.app._replay import lint_replay, replay
@@ -30,6 +30,7 @@ __all__ = [
     "bundled_emulator",
     "emulate",
     "lint_replay",
+    "list_checks",
     "load_run_baseline",
     "load_specs",
     "replay",

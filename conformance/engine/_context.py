@@ -7,14 +7,16 @@ import time
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, NoReturn
 
-from conformance.checks._findings import Deviation, Finding, Note
+from conformance.checks._findings import Deviation, Finding, Note, locate
+from conformance.checks._liveness import monitoring_port_served
+from conformance.checks._registry import check_enabled
 from conformance.engine._case import CaseBlocked, CaseDeadlineExceeded, SkipCase, SuiteError
 from conformance.engine._channels import ChannelFactory
 from conformance.engine._guard import MotionGuard
 from conformance.engine._memory import Blocker, RunMemory
 from conformance.engine._options import RunOptions, Target
 from conformance.engine._waits import WAIT_SECONDS, Wait
-from conformance.engine._wording import requirement_section, shown_message
+from conformance.engine._wording import shown_message
 from conformance.transcript import Recorder
 from conformance.transport import LinkError
 
@@ -342,16 +344,10 @@ class CaseContext:
         alive = self.probe_alive()
         if alive is None:
             raise error
-        self.report_once(
-            "monitor-port",
-            Deviation(
-                "PROTO-MONITOR-PORT",
-                requirement_section(self.specs, "PROTO-MONITOR-PORT"),
-                f"a connection to the monitoring port {self.target.monitor_port}",
-                f"{error}; yet the endpoint is alive: {alive}",
-                "the monitoring port refuses connections while the control port answers",
-            ),
-        )
+        if check_enabled(monitoring_port_served.name, self.options.checks):
+            self.report_once(
+                "monitor-port", *monitoring_port_served(self.target.monitor_port, str(error), alive)
+            )
         self.block(
             MONITOR_PORT_GOAL, "PROTO-MONITOR-PORT", f"the monitoring port refuses connections ({error})"
         )
@@ -389,8 +385,14 @@ class CaseContext:
                 raise SuiteError(f"case {self.case_id} needs {need!r}, which the engine does not know")
 
     def report(self, *findings: Finding) -> None:
-        """Record findings: a Deviation makes the outcome ``deviation``, a Note ``informational``."""
+        """Record findings: a Deviation makes the outcome ``deviation``, a Note ``informational``.
+
+        Each cites the section its requirement has in the specs (findings are built without one).
+        """
+        requirements = getattr(self.specs, "requirements", None) or {}
         for finding in findings:
+            if isinstance(finding, Deviation | Note):
+                finding = locate(finding, requirements)
             if isinstance(finding, Deviation):
                 self.deviations.append(finding)
             elif isinstance(finding, Note):

@@ -4,18 +4,23 @@ fault comes from user joint limits narrower than a small move (CC › SetJointLi
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
-    Deviation,
+    ExpectedMessage,
     error_mode_entered,
+    message_not_sent,
+    messages_of,
     refused_in_error_mode,
+    reply_as_documented,
+    sequence_step_conformance,
     status_after_command,
     values_of,
 )
 from conformance.suite._arguments import number_text
-from conformance.suite._cases import make_case, rule
+from conformance.suite._cases import make_case
 from conformance.suite._driver import EVENT_WAIT_S, REPLY_WAIT_S, Driver
 from conformance.suite._errors import MOTION_ERROR, enter_error_mode, leave_error_mode, stimulate
 from conformance.suite._motion_plan import MOTION_WAIT_S, MotionPlanner, next_checkpoint
@@ -65,9 +70,9 @@ def fault_enters(driver: Driver) -> None:
     except DeadlineExceeded:
         seen = False
     driver.judge(error_mode_entered, code, driver.status_message(), seen)
-    requirement, section = rule(driver.specs, "PROTO-ERROR-MODE-ENTER")
+    requirement = "PROTO-ERROR-MODE-ENTER"
     status = driver.status_message()
-    driver.judge(status_after_command, status, {"es": 1, "pm": 1}, requirement, section, f"[{MOTION_ERROR}]")
+    driver.judge(status_after_command, status, {"es": 1, "pm": 1}, requirement, f"[{MOTION_ERROR}]")
 
 
 def joint_limit_enters(driver: Driver) -> None:
@@ -92,28 +97,16 @@ def joint_limit_enters(driver: Driver) -> None:
         target[0] = current[0] + step
         mark = driver.control.mark()
         exchange = driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in target) + ")")
-        code = exchange.code
-        if code != 1007:
+        reply = exchange.message
+        if exchange.code != 1007:
             # Checked when the move executes (Table 1; MC › MoveJoints): the error may come later.
-            try:
-                code = driver.wait_for({1007}, since=mark, timeout=REPLY_WAIT_S).code
-            except DeadlineExceeded:
-                pass
-        spec = specs.codes.get(code) if code is not None else None
-        if code != 1007 or spec is None:
-            command = specs.commands["MoveJoints"]
-            driver.report(
-                Deviation(
-                    command.id,
-                    command.section,
-                    "[1007] for a target outside the user joint limits",
-                    str(exchange.message) if exchange.message else "no reply",
-                    "a MoveJoints beyond the user joint limits was not refused with [1007]",
-                    exchange.transcript,
-                )
-            )
-            spec = specs.codes[1007]
-        driver.judge(error_mode_entered, spec, driver.status_message(), code == 1007)
+            with contextlib.suppress(DeadlineExceeded):
+                reply = driver.wait_for({1007}, since=mark, timeout=REPLY_WAIT_S).message
+        beyond = "MoveJoints beyond the user joint limits"
+        command = specs.commands["MoveJoints"]
+        driver.judge(reply_as_documented, command.id, beyond, reply, {1007}, exchange.transcript)
+        refused = reply is not None and reply.code == 1007
+        driver.judge(error_mode_entered, specs.codes[1007], driver.status_message(), refused)
     finally:
         driver.known_state(activated=False)
         driver.exchange(f"SetJointLimitsCfg({previous_cfg})")
@@ -150,7 +143,7 @@ def data_requests(driver: Driver) -> None:
 
 
 def queue_cleared(driver: Driver) -> None:
-    requirement, section = rule(driver.specs, "PROTO-ERROR-MODE-CLEARS-QUEUE")
+    requirement = "PROTO-ERROR-MODE-CLEARS-QUEUE"
     planner = MotionPlanner(driver)
     start = planner.joints()
     driver.await_reply("PauseMotion()", {2042}, REPLY_WAIT_S)
@@ -159,31 +152,16 @@ def queue_cleared(driver: Driver) -> None:
     driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joint_target()) + ")")
     driver.exchange(f"SetCheckpoint({number})")
     enter_error_mode(driver)
-    _expect_discarded(
-        driver,
-        number,
-        mark,
-        Deviation(
-            requirement,
-            section,
-            f"[3040][{number}] when error mode clears the queue",
-            "no [3040]",
-            "the pending checkpoint was not discarded on entering error mode",
-        ),
-    )
+    _expect_discarded(driver, number, mark, requirement, "entering error mode with the checkpoint pending")
     leave_error_mode(driver)
-    after = planner.checkpoint(timeout=MOTION_WAIT_S)
-    window = driver.control.since(mark)
-    if any(m.code == 3030 and (m.body or "").strip() == str(number) for m in window):
-        driver.report(
-            Deviation(
-                requirement,
-                section,
-                "the motion queued before the error never runs",
-                f"[3030][{number}] after ResumeMotion (then [3030][{after}])",
-                "error mode did not clear the motion queue",
-            )
-        )
+    planner.checkpoint(timeout=MOTION_WAIT_S)
+    driver.judge(
+        message_not_sent,
+        [ExpectedMessage(3030, (str(number),))],
+        messages_of(driver.control.since(mark)),
+        requirement,
+        "after error mode cleared the queue that held it",
+    )
     if planner.joints() != start:
         planner.moved = True
         planner.return_home()
@@ -201,84 +179,53 @@ def refused_checkpoint_discarded(driver: Driver) -> None:
         if exchange.code != 1011:
             return  # not refused (judged by PROTO-ERROR-MODE-REFUSE-1011): nothing discarded to judge
         _expect_discarded(
-            driver,
-            number,
-            mark,
-            Deviation(
-                code.id,
-                code.section,
-                f"[3040][{number}] after SetCheckpoint({number}) was refused with [1011] (ERRATA-R-11)",
-                "no [3040]",
-                "a checkpoint refused in error mode, which will never be reached, was not discarded",
-                exchange.transcript,
-            ),
+            driver, number, mark, code.id, f"SetCheckpoint({number}) refused with [1011] (ERRATA-R-11)"
         )
     finally:
         leave_error_mode(driver)
 
 
-def _expect_discarded(driver: Driver, number: int, mark: int, missing: Deviation) -> None:
-    """MC › SetCheckpoint, §3.2.3: a checkpoint that will never be reached is discarded with [3040][n];
-    ``missing`` is reported when it does not come."""
-    try:
+def _expect_discarded(driver: Driver, number: int, mark: int, requirement: str, step: str) -> None:
+    """MC › SetCheckpoint, §3.2.3: a checkpoint that will never be reached is discarded with [3040][n]
+    (judged on what came by the event deadline)."""
+    with contextlib.suppress(DeadlineExceeded):
         driver.control.wait_for(
             lambda r: r.code == 3040 and (r.body or "").strip() == str(number),
             timeout=driver.wait_s(EVENT_WAIT_S),
             since=mark,
         )
-    except DeadlineExceeded:
-        driver.report(missing)
+    window = messages_of(driver.control.since(mark))
+    expected = [ExpectedMessage(3040, (str(number),))]
+    driver.judge(sequence_step_conformance, expected, window, True, requirement, step)
 
 
 def reset_and_resume(driver: Driver) -> None:
-    reset, reset_section = rule(driver.specs, "PROTO-ERROR-MODE-RESET")
-    resume, resume_section = rule(driver.specs, "PROTO-ERROR-MODE-RESUME-NEEDED")
+    reset = "PROTO-ERROR-MODE-RESET"
+    resume = "PROTO-ERROR-MODE-RESUME-NEEDED"
     enter_error_mode(driver)
     reply = driver.await_reply("ResetError()", {2005, 2006}, REPLY_WAIT_S)
-    if reply.code != 2005:
-        driver.report(
-            Deviation(
-                reset,
-                reset_section,
-                "[2005][The error was reset.]",
-                str(reply.message),
-                "ResetError in error",
-            )
-        )
+    driver.judge(reply_as_documented, reset, "ResetError() in error", reply.message, {2005})
     driver.judge(
         status_after_command,
         driver.status_message(),
         {"es": 0, "pm": 1},
         resume,
-        resume_section,
         "ResetError",
     )
     again = driver.await_reply("ResetError()", {2005, 2006}, REPLY_WAIT_S)
-    if again.code != 2006:
-        driver.report(
-            Deviation(
-                reset,
-                reset_section,
-                "[2006][There was no error to reset.]",
-                str(again.message),
-                "ResetError again",
-            )
-        )
+    driver.judge(reply_as_documented, reset, "ResetError() again, out of error", again.message, {2006})
     driver.resume()
-    driver.judge(
-        status_after_command, driver.status_message(), {"pm": 0}, resume, resume_section, "ResumeMotion"
-    )
+    driver.judge(status_after_command, driver.status_message(), {"pm": 0}, resume, "ResumeMotion")
 
 
 def none_while_deactivated(driver: Driver) -> None:
-    requirement, section = rule(driver.specs, "PROTO-ERROR-MODE-NOT-WHEN-DEACTIVATED")
+    requirement = "PROTO-ERROR-MODE-NOT-WHEN-DEACTIVATED"
     stimulate(driver, f"fault {MOTION_ERROR}")
     driver.judge(
         status_after_command,
         driver.status_message(),
         {"es": 0},
         requirement,
-        section,
         "a fault while deactivated",
     )
 
