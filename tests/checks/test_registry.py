@@ -149,12 +149,12 @@ def test_no_finding_in_the_suite_or_the_checks_is_given_its_section_by_hand() ->
 
 
 def test_a_selection_of_checks_minus_exclusions() -> None:
-    from conformance.checks import UnknownCheck, check_selection
+    # --checks A --exclude-checks B reaches select_checks as [A, "-B"] (RunConfig.selected_checks).
+    from conformance.checks import UnknownCheck, select_checks
 
-    assert check_selection((), ()) is None
-    assert check_selection(["payload_*"], ["payload_conforms"]) == set()
-    everything_but = check_selection((), ["reply_code_documented"])
-    assert everything_but is not None and "reply_code_documented" not in everything_but
+    assert select_checks(["payload_*", "-payload_conforms"]) == set()
+    everything_but = select_checks(["-reply_code_documented"])
+    assert "reply_code_documented" not in everything_but
     assert "payload_conforms" in everything_but
     with pytest.raises(UnknownCheck, match="no_such_check"):
-        check_selection((), ["no_such_check"])
+        select_checks(["-no_such_check"])
