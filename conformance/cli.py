@@ -60,6 +60,18 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--report-dir", type=Path, default=Path("conformance-report"), metavar="DIR")
     run.add_argument("--profile", choices=["quick", "standard", "thorough"], default="standard")
     run.add_argument("--seed", type=int, default=0, metavar="N")
+    run.add_argument(
+        "--examples-db",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="Hypothesis example database of the generated cases (their last failures are tried first)",
+    )
+    run.add_argument(
+        "--shrink",
+        action="store_true",
+        help="shrink failing generated examples on a target other than the bundled emulator",
+    )
     run.add_argument("--allow-motion", action="store_true", help="allow motion commands on a real target")
     run.add_argument("--baseline", type=Path, default=None, metavar="FILE")
     run.add_argument("--select", default=None, metavar="EXPR", help="only cases whose id matches EXPR")

@@ -60,6 +60,9 @@ def pytest_addoption(parser: pytest.Parser) -> None:
     group.addoption("--allow-motion", action="store_true", help="allow motion commands on a real target")
     group.addoption("--conformance-profile", choices=["quick", "standard", "thorough"], default="standard")
     group.addoption("--conformance-seed", type=int, default=0, metavar="N")
+    group.addoption(
+        "--conformance-examples-db", default=None, metavar="DIR", help="Hypothesis example database"
+    )
     group.addoption("--conformance-velocity", type=float, default=None, metavar="PERCENT")
     group.addoption(
         "--conformance-max-duration",
@@ -253,6 +256,7 @@ class _PluginState:
             # validated in pytest_configure: cannot raise here
             velocity_percent=velocity_percent(self.config.getoption("conformance_velocity"), target.emulated),
             max_duration_s=self.config.getoption("conformance_max_duration"),
+            examples_db=self.config.getoption("conformance_examples_db"),
         )
         runner = Runner(
             specs=self.specs,

@@ -76,6 +76,7 @@ class CaseResult:
     markers: frozenset[str] = field(default_factory=frozenset)
     exercised: frozenset[str] = field(default_factory=frozenset)
     transcript_span: tuple[int, int] = (0, 0)  # Recorder.entries[start:end] recorded during the case
+    examples: int | None = None  # generated cases: how many examples ran (None for a fixed case)
 
     @property
     def ran(self) -> bool:

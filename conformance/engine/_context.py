@@ -207,6 +207,10 @@ class CaseContext:
         self.notes: list[Note] = []
         self.exercised: set[str] = set()
         self.released_control = False
+        #: A generated case sets these: the examples it ran, and the recorder span of its minimal failing
+        #: example (its transcript is then that example's, not the whole case's: docs/generated.md).
+        self.examples_run: int | None = None
+        self.transcript_span: tuple[int, int] | None = None
 
     # ------------------------------------------------------------------ time
     def remaining(self) -> float:

@@ -72,7 +72,19 @@ def _options(args: argparse.Namespace, emulated: bool) -> RunOptions:
         velocity_percent=velocity,
         dry_run=bool(getattr(args, "dry_run", False)),
         max_duration_s=_max_duration(getattr(args, "max_duration", None)),
+        examples_db=_examples_db(getattr(args, "examples_db", None)),
+        shrink=True if getattr(args, "shrink", False) else None,  # None: only on the bundled emulator
     )
+
+
+def _examples_db(value: object) -> str | None:
+    """--examples-db DIR: created on first use by Hypothesis; an existing file there is a usage error."""
+    if value is None:
+        return None
+    path = Path(str(value))
+    if path.exists() and not path.is_dir():
+        raise UsageError(f"--examples-db: not a directory: {path}")
+    return str(path)
 
 
 def _max_duration(value: object) -> float | None:

@@ -18,16 +18,20 @@ class Profile(enum.StrEnum):
 
 @dataclass(frozen=True)
 class ProfileSettings:
-    """``time_scale`` multiplies every case budget and suite wait; ``examples`` is for Hypothesis."""
+    """``time_scale`` multiplies every case budget and suite wait; ``examples`` is Hypothesis'
+    ``max_examples`` of a generated property; ``boundaries`` is how many boundary examples per command
+    a generated case runs before Hypothesis draws any (upper bounds first, then lower, then their
+    inside neighbours)."""
 
     time_scale: float
     examples: int
+    boundaries: int = 1
 
 
 PROFILE_SETTINGS: dict[Profile, ProfileSettings] = {
-    Profile.QUICK: ProfileSettings(time_scale=0.5, examples=10),
-    Profile.STANDARD: ProfileSettings(time_scale=1.0, examples=50),
-    Profile.THOROUGH: ProfileSettings(time_scale=3.0, examples=300),
+    Profile.QUICK: ProfileSettings(time_scale=0.5, examples=10, boundaries=1),
+    Profile.STANDARD: ProfileSettings(time_scale=1.0, examples=50, boundaries=2),
+    Profile.THOROUGH: ProfileSettings(time_scale=3.0, examples=300, boundaries=5),
 }
 
 #: Conservative joint velocity for suite motion on a real robot (percent of the maximum).
@@ -61,6 +65,10 @@ class RunOptions:
     max_duration_s: float | None = None  # --max-duration; None: RUN_BOUND_S scaled by the profile
     #: Replaces the profile's time scale (tests that prove a missing message shorten every wait).
     time_scale_override: float | None = None
+    #: Where Hypothesis keeps the failing examples of generated cases (``--examples-db``; None: nowhere).
+    examples_db: str | None = None
+    #: Shrink failing generated examples (``--shrink``); None: only against the bundled emulator.
+    shrink: bool | None = None
 
     @property
     def run_bound_s(self) -> float:
@@ -73,6 +81,16 @@ class RunOptions:
     def examples(self) -> int:
         """Hypothesis ``max_examples`` for this profile."""
         return PROFILE_SETTINGS[self.profile].examples
+
+    @property
+    def boundaries(self) -> int:
+        """Boundary examples per command before Hypothesis draws (see :class:`ProfileSettings`)."""
+        return PROFILE_SETTINGS[self.profile].boundaries
+
+    def shrinks(self, emulated: bool) -> bool:
+        """Whether failing generated examples are shrunk: on the bundled emulator, else with --shrink
+        (shrinking re-runs the example many times, which a real robot should not be put through)."""
+        return emulated if self.shrink is None else self.shrink
 
     @property
     def time_scale(self) -> float:

@@ -477,7 +477,8 @@ class Runner:
                 if ran and outcome in VERDICT_OUTCOMES
                 else frozenset()
             ),
-            transcript_span=(mark, self.recorder.mark()),
+            transcript_span=context.transcript_span or (mark, self.recorder.mark()),
+            examples=context.examples_run,
         )
 
     # ------------------------------------------------------------------ runs

@@ -61,6 +61,7 @@ def summary_text(record: RunRecord, report_dir: Path | None = None) -> str:
     )
     if record.target.banner:
         lines.append(f"banner: {printable(record.target.banner)}")
+    lines.append(f"profile: {record.options.profile.value}, seed: {record.options.seed}")  # --seed repeats it
     for warning in record.target.warnings:
         lines.append(f"warning: {printable(warning)}")
     widths = [20, 6]

@@ -73,6 +73,7 @@ def _case_entry(result: CaseResult) -> dict[str, Any]:
         "detail": result.detail or None,
         "markers": sorted(result.markers),
         "transcript": {"first": result.transcript_span[0], "end": result.transcript_span[1]},
+        "examples": result.examples,  # generated cases (docs/generated.md); None for a fixed case
         # Written by ReportWriter for every deviation or error (docs/transcripts.md, failing cases).
         "transcript_file": transcript_file_name(result.case_id)
         if result.outcome in (Outcome.DEVIATION, Outcome.ERROR)

@@ -3,8 +3,8 @@
 ``collect_cases(specs)`` gives, in run order: connection and framing rules, every command of
 commands.yaml (accepted, refused on an unmet precondition, wrong arity, boundary-outside arguments),
 monitoring, motion, error mode, every sequence of safety.yaml, the
-fixed transcripts of fixtures/transcripts/ (docs/transcripts.md), and last a case that re-judges every
-message received during the run.
+fixed transcripts of fixtures/transcripts/ (docs/transcripts.md), the generated cases (``GEN-…``,
+docs/generated.md), and last a case that re-judges every message received during the run.
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ from conformance.suite._connection_cases import connection_cases
 from conformance.suite._driver import Driver, Exchange
 from conformance.suite._error_cases import error_cases
 from conformance.suite._fault_cases import fault_cases
+from conformance.suite._generated_cases import generated_cases
 from conformance.suite._message_cases import all_messages_case, judge_transcript
 from conformance.suite._monitoring_cases import monitoring_cases
 from conformance.suite._motion_cases import motion_cases
@@ -44,6 +45,7 @@ def collect_cases(specs: SpecSet) -> list[Case]:
         *sequence_cases(specs),
         *open_cases(specs),
         *transcript_cases(specs),
+        *generated_cases(specs),
         all_messages_case(specs),
     ]
     seen: set[str] = set()
