@@ -54,6 +54,7 @@ from conformance.strategies._frames import (
     FrameKind,
     FramePlan,
     Query,
+    explicit_frame_plans,
     fragment_frame,
     frame_plans,
 )
@@ -85,6 +86,7 @@ __all__ = [
     "domain_of",
     "domains_of",
     "example_args",
+    "explicit_frame_plans",
     "fragment_frame",
     "frame_plans",
     "generatable",

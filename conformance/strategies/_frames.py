@@ -182,3 +182,52 @@ def frame_plans(
         pick.flatmap(embedded),
         overlong_plans,
     )
+
+
+def explicit_frame_plans(
+    queries: Sequence[Query], known_names: frozenset[str], max_length: int
+) -> list[FramePlan]:
+    """One plan of each kind, run before Hypothesis draws: a command split inside its name and before
+    its terminator, three coalesced, every terminator in one write (NUL, LF, CR LF, NUL), one left
+    unterminated, a NUL just before the parentheses, and one character more than the limit."""
+    if len(queries) < 3:
+        return []
+    first, second, third = queries[0], queries[1], queries[2]
+    data = first.text.encode("ascii") + NUL
+    mixed = [(first, NUL), (second, LF), (third, CRLF), (first, NUL)]
+    head = first.text[:-2] if first.text.endswith("()") else first.text[:1]
+    long_data = b"X" * (max_length + 1) + NUL
+    return [
+        FramePlan(FrameKind.SPLIT, _split(data, [3, len(data) - 1]), (_answered(first),)),
+        FramePlan(
+            FrameKind.COALESCED,
+            (b"".join(q.text.encode("ascii") + NUL for q in (first, second, third)),),
+            tuple(_answered(q) for q in (first, second, third)),
+        ),
+        FramePlan(
+            FrameKind.MIXED_TERMINATORS,
+            (b"".join(q.text.encode("ascii") + end for q, end in mixed),),
+            tuple(_answered(q, TERMINATOR_RULES[end]) for q, end in mixed),
+        ),
+        FramePlan(
+            FrameKind.NO_TERMINATOR,
+            (first.text.encode("ascii"), second.text.encode("ascii") + NUL),
+            (ExpectedFrame(first.text + second.text, MALFORMED_CODES, "PROTO-TERMINATOR-NUL", exact=False),),
+        ),
+        FramePlan(
+            FrameKind.EMBEDDED_NUL,
+            (head.encode("ascii") + NUL + first.text[len(head) :].encode("ascii") + NUL,),
+            (
+                fragment_frame(head, queries, known_names),
+                fragment_frame(first.text[len(head) :], queries, known_names),
+            ),
+        ),
+        FramePlan(
+            FrameKind.OVERLONG,
+            (*_split(long_data, [len(long_data) // 2]), second.text.encode("ascii") + NUL),
+            (
+                ExpectedFrame(f"<{max_length + 1} characters>", frozenset({3003}), "CODE-3003"),
+                _answered(second),
+            ),
+        ),
+    ]

@@ -65,8 +65,11 @@ class Property(Generic[T]):
     weight: float = 1.0  # max_examples = the profile's examples × weight (at least 1)
     show: Callable[[T], str] = str
     #: Before the minimal example is run once more for its transcript: bring the endpoint to the
-    #: state a fresh one is in, so the transcript replays on one (e.g. DeactivateRobot()).
+    #: state a fresh one is in (deactivated, settings at their defaults); not part of the transcript.
     prepare: Callable[[], None] | None = None
+    #: Then, recorded with the example: reach the state the example needs from there (ActivateRobot),
+    #: so that the transcript replays on a fresh endpoint without the seed.
+    enter: Callable[[], None] | None = None
 
 
 class PropertyRunner:
@@ -191,9 +194,11 @@ class PropertyRunner:
     def _reproduce(self, prop: Property[T], example: T) -> FailedExample | None:
         if self._out_of_time():
             return None
-        mark = self.ctx.recorder.mark()
         if prop.prepare is not None:
             prop.prepare()
+        mark = self.ctx.recorder.mark()
+        if prop.enter is not None:
+            prop.enter()
         failure = self._attempt(prop, example)
         if failure is None:
             return None

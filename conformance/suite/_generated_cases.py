@@ -49,6 +49,7 @@ from conformance.checks import (
     unknown_command_rejected,
     values_of,
 )
+from conformance.engine._wording import shown_message
 from conformance.strategies import (
     DECIDED_KINDS,
     OPEN_RULES,
@@ -60,6 +61,7 @@ from conformance.strategies import (
     argument_probes,
     boundary_invocations,
     domain_of,
+    explicit_frame_plans,
     frame_plans,
     generatable,
     invocations,
@@ -185,32 +187,43 @@ def _examples(ctx: CaseContext, commands: Sequence[CommandSpec]) -> list[Invocat
     return ordered
 
 
-def _fresh(state: str) -> Callable[[Driver], None]:
-    """Bring the endpoint to the state a fresh one is in (deactivated, motion settings at their
-    defaults, §3.1.5), then to ``state``: the reproduction of a failing example starts from there."""
+def _fresh(driver: Driver) -> Callable[[], None]:
+    """The state a fresh endpoint is in: out of error, deactivated (motion settings back at their
+    defaults, §3.1.5). The reproduction of a failing example starts from there."""
 
-    def prepare(driver: Driver) -> None:
-        driver.known_state(activated=None)
-        driver.exchange("DeactivateRobot()")
-        driver.known_state(activated=state == ACTIVATED)
+    def prepare() -> None:
+        driver.known_state(activated=False)
 
     return prepare
 
 
-def _prepared(driver: Driver, state: str) -> Callable[[], None]:
-    prepare = _fresh(state)
-    return lambda: prepare(driver)
+def _entering(driver: Driver, state: str) -> Callable[[], None]:
+    """From the fresh state to ``state`` (ActivateRobot when activated), recorded with the example."""
+
+    def enter() -> None:
+        driver.known_state(activated=state == ACTIVATED)
+
+    return enter
 
 
 def _refused(
-    driver: Driver, command: CommandSpec, invocation: Invocation, reply: ReceivedMessage | None
+    driver: Driver,
+    command: CommandSpec,
+    invocation: Invocation,
+    reply: ReceivedMessage | None,
+    success: str | None = None,
 ) -> None:
+    """A valid invocation was refused. ``success`` names the success code(s) in brackets, so that the
+    transcript of the example expects them where the refusal came (transcripts._record)."""
     message = reply.message if reply is not None else None
+    if success is None:
+        codes = " or ".join(f"[{code}]" for code in command.replies)
+        success = codes or "no refusal"
     driver.report(
         Deviation(
             command.id,
             command.section,
-            f"{invocation.text} accepted (its arguments are inside the documented ranges)",
+            f"{success} for {invocation.text} (its arguments are inside the documented ranges)",
             str(message),
             f"{command.name} refused a valid invocation: {invocation.text}",
         )
@@ -236,9 +249,10 @@ def _valid_example(driver: Driver, invocation: Invocation) -> None:
     command = specs.commands[invocation.name]
     before = driver.read_setting(command, invocation.args) if command.readback else None
     exchange = driver.exchange(invocation.text)
+    reported = len(driver.ctx.deviations)
     success = _judge_reply(driver, command, exchange, invocation.args)
     try:
-        if not success:
+        if not success and len(driver.ctx.deviations) == reported:  # one deviation per reply
             _refused(driver, command, invocation, exchange.reply)
         if success and _reads_back(command):
             driver.report(
@@ -268,7 +282,8 @@ def _valid_properties(
             run=lambda example: _valid_example(driver, example),
             explicit=_examples(ctx, first),
             weight=0.3,
-            prepare=_prepared(driver, state),
+            prepare=_fresh(driver),
+            enter=_entering(driver, state),
         )
         properties.append((state, prop))
     return properties
@@ -439,7 +454,8 @@ def _invalid_case(specs: SpecSet, suffix: str, *, queued: bool) -> Case:
                     run=lambda probe: _probe_example(driver, probe, planner),
                     explicit=_explicit_probes(driver, allowed, planner),
                     weight=0.6,
-                    prepare=_prepared(driver, ACTIVATED),
+                    prepare=_fresh(driver),
+                    enter=_entering(driver, ACTIVATED),
                 )
             )
         finally:
@@ -505,7 +521,8 @@ def _open_case(specs: SpecSet) -> Case:
                     strategy=_probe_strategy(driver, commands, None, decided=False),
                     run=example,
                     weight=0.4,
-                    prepare=_prepared(driver, ACTIVATED),
+                    prepare=_fresh(driver),
+                    enter=_entering(driver, ACTIVATED),
                 )
             )
         finally:
@@ -559,15 +576,16 @@ def _frame_requirement(driver: Driver, requirement: str) -> str:
 
 def _judge_frames(driver: Driver, plan: FramePlan, replies: Sequence[ReceivedMessage]) -> None:
     """Each frame's reply in order; a frame the manual gives no single code for takes any Table 1
-    refusal; an empty frame may go unanswered. The first mismatch is reported (the order is lost)."""
+    refusal; an empty frame may go unanswered. The first mismatch is reported (the order is lost after
+    it): a frame whose place the next frame's reply took got no reply at all."""
     specs = driver.specs
     queue = list(replies)
+    answered: list[int] = []  # codes of the frames answered so far (where a missing one belongs)
     for position, frame in enumerate(plan.frames, start=1):
         requirement, section = rule(specs, _frame_requirement(driver, frame.requirement))
-        wanted = " or ".join(f"[{code}]" for code in sorted(frame.codes))
         reply = queue[0] if queue else None
         if reply is not None and reply.code in frame.codes:
-            queue.pop(0)
+            answered.append(queue.pop(0).code or 0)
             continue
         if frame.optional:
             continue
@@ -577,14 +595,19 @@ def _judge_frames(driver: Driver, plan: FramePlan, replies: Sequence[ReceivedMes
             and reply.code is not None
             and _is_refusal(specs, reply.code)
         ):
-            queue.pop(0)
+            answered.append(queue.pop(0).code or 0)
             continue
+        later = [f for f in plan.frames[position:] if reply is not None and reply.code in f.codes]
+        dropped = reply is None or bool(later)
+        wanted = " or ".join(f"[{code}]" for code in sorted(frame.codes))
+        before = f"[{answered[-1]}] then " if dropped and answered else ""
+        observed = "no reply" if dropped else shown_message(reply) if reply is not None else "no reply"
         driver.report(
             Deviation(
                 requirement,
                 section,
-                f"frame {position} of {len(plan.frames)} ({frame.text!r}) answered {wanted}",
-                str(reply.message) if reply is not None and reply.message is not None else "no reply",
+                f"{before}{wanted}: frame {position} of {len(plan.frames)} ({frame.text!r}) answered",
+                observed if not dropped or reply is None else f"no reply (the next was {reply.code})",
                 f"a {plan.kind.value} write was not answered frame by frame: {plan}",
             )
         )
@@ -596,7 +619,7 @@ def _judge_frames(driver: Driver, plan: FramePlan, replies: Sequence[ReceivedMes
                 requirement,
                 section,
                 f"{len(plan.frames)} replies (one per frame)",
-                f"{len(replies)} replies: {[str(m.message) for m in replies][:6]}",
+                f"{len(replies)} replies: {[shown_message(m) for m in replies][:6]}",
                 f"a {plan.kind.value} write got more replies than it has frames: {plan}",
             )
         )
@@ -622,7 +645,13 @@ def _frames_case(specs: SpecSet) -> Case:
 
         runner = PropertyRunner(ctx)
         runner.check(
-            Property(name="frames", strategy=frame_plans(queries, known, limit), run=example, weight=0.6)
+            Property(
+                name="frames",
+                strategy=frame_plans(queries, known, limit),
+                run=example,
+                explicit=explicit_frame_plans(queries, known, limit),
+                weight=0.6,
+            )
         )
 
     return make_case(
@@ -743,7 +772,7 @@ def _checkpoint_case(specs: SpecSet) -> Case:
             invocation = Invocation(command.name, (number,))
             exchange = driver.exchange(invocation.text)
             if exchange.code is not None and _is_refusal(specs, exchange.code):
-                _refused(driver, command, invocation, exchange.reply)
+                _refused(driver, command, invocation, exchange.reply, f"no refusal, then [3030][{number}]")
                 return
             try:
                 driver.control.wait_for(
@@ -776,7 +805,9 @@ def _checkpoint_case(specs: SpecSet) -> Case:
                     run=example,
                     explicit=list(boundary_values(domain))[: 2 * ctx.options.boundaries],
                     weight=0.3,
-                    prepare=_prepared(driver, ACTIVATED),
+                    show=lambda number: f"SetCheckpoint({number})",
+                    prepare=_fresh(driver),
+                    enter=_entering(driver, ACTIVATED),
                 )
             )
         finally:

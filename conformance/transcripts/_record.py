@@ -138,15 +138,26 @@ def _apply(steps: list[dict[str, Any]], deviation: Deviation) -> None:
         return
     conn = steps[target].get("conn", "control")
     insert = {"expect": {"conn": conn, "messages": []}}
-    follower = steps[target + 1] if target + 1 < len(steps) else None
-    if follower is not None and follower.get("expect", {}).get("conn") == conn:
+    # The replies to the target are in the next expect of its connection, also when the suite sent its
+    # barrier before they came (replies come in order, §3.1.1): the missing code joins them there.
+    follower = next(
+        (step for step in steps[target + 1 :] if step.get("expect", {}).get("conn") == conn), None
+    )
+    if follower is not None:
         insert = follower
     else:
         steps.insert(target + 1, insert)
-    present = {m["code"] for m in insert["expect"]["messages"]}
+    messages = insert["expect"]["messages"]
+    # A missing code goes right after the message of the code the deviation names before it ("[a] then
+    # [b]": b after a), else first: replies come in order (§3.1.1), so the replay expects them so.
+    anchor = 0
     for code in expected:
-        if code not in present:
-            insert["expect"]["messages"].insert(0, {"code": code, "requirement": deviation.requirement})
+        found = next((i for i in range(anchor, len(messages)) if messages[i]["code"] == code), None)
+        if found is not None:
+            anchor = found + 1
+            continue
+        messages.insert(anchor, {"code": code, "requirement": deviation.requirement})
+        anchor += 1
 
 
 def failing_case_transcript(
