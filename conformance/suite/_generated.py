@@ -3,8 +3,8 @@ the evidence (docs/generated.md).
 
 Like schemathesis, the suite drives Hypothesis from its own runner rather than from pytest: a property is
 a function that runs one example on the endpoint and reports findings as any case does; the runner
-keeps each example's deviations apart, hands Hypothesis ``hypothesis.find`` the question "did this
-example deviate?", and reports only the deviations of the minimal failing example, with that example,
+keeps each example's deviations apart, asks Hypothesis (as ``hypothesis.find`` does) for the minimal
+example that deviates, and reports only the deviations of the minimal failing example, with that example,
 the seed and the count of examples in the message. Boundary examples run first, without Hypothesis
 (the spec's bounds and their neighbours are where range checks go wrong).
 
@@ -23,9 +23,9 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Generic, TypeVar
 
-from hypothesis import HealthCheck, Phase, Verbosity, find, settings
+from hypothesis import HealthCheck, Phase, Verbosity, given, settings
 from hypothesis.database import DirectoryBasedExampleDatabase
-from hypothesis.errors import NoSuchExample, Unsatisfiable
+from hypothesis.errors import HypothesisException, Unsatisfiable
 
 from conformance.checks import Deviation, Note
 
@@ -50,8 +50,48 @@ class FailedExample:
     span: tuple[int, int]
 
 
-class _Stop(Exception):
-    """Raised inside Hypothesis' search to end it; the reason is kept by the runner."""
+class _Deviates(Exception):
+    """Raised by the search's test when an example deviated: Hypothesis shrinks it and raises it again."""
+
+
+def search(
+    strategy: SearchStrategy[T],
+    condition: Callable[[T], bool],
+    *,
+    using: settings,
+    seed: int,
+    database_key: bytes,
+) -> T | None:
+    """The minimal example of ``strategy`` for which ``condition`` holds, or None (like
+    ``hypothesis.find``, which takes the same steps).
+
+    ``find(random=…)`` and ``hypothesis.seed`` switch the example database off (they reproduce one run);
+    the suite wants both at once: ``--seed`` decides what is drawn, and ``--examples-db`` replays the
+    last run's failures first. So the seed is given the way ``hypothesis.seed`` gives it, through the
+    attribute it sets, without its ``database=None``.
+    """
+    last: list[T] = []
+
+    @using
+    @given(strategy)
+    def test(value: T) -> None:
+        if condition(value):
+            last[:] = [value]
+            raise _Deviates()
+
+    test._hypothesis_internal_use_seed = seed  # type: ignore[attr-defined]
+    test._hypothesis_internal_database_key = database_key  # type: ignore[attr-defined]
+    try:
+        test()
+    except _Deviates:
+        return last[0]
+    except Unsatisfiable:
+        return None
+    except HypothesisException:
+        # The minimal example no longer deviates when replayed (a flaky endpoint): the last example
+        # that deviated is still the evidence.
+        return last[0] if last else None
+    return None
 
 
 @dataclass
@@ -100,8 +140,10 @@ class PropertyRunner:
             report_multiple_bugs=False,
         )
 
-    def _random(self, name: str) -> random.Random:
-        return random.Random(f"{self.ctx.options.seed}:{self.ctx.case_id}:{name}")
+    def _seed(self, name: str) -> int:
+        """The property's own seed: the run's ``--seed``, the case and the property (stable across runs
+        and Python processes, unlike ``hash``)."""
+        return random.Random(f"{self.ctx.options.seed}:{self.ctx.case_id}:{name}").getrandbits(64)
 
     # ------------------------------------------------------------------ one example
     def _out_of_time(self) -> bool:
@@ -153,20 +195,16 @@ class PropertyRunner:
             failures[failure.shown] = failure
             return True
 
-        minimal: T | None
-        try:
-            minimal = find(
-                prop.strategy,
-                deviates,
-                settings=self._settings(prop.weight),
-                random=self._random(prop.name),
-                database_key=f"meca-conformance:{self.ctx.case_id}:{prop.name}".encode(),
-            )
-        except (NoSuchExample, Unsatisfiable):
-            minimal = None
+        minimal = search(
+            prop.strategy,
+            deviates,
+            using=self._settings(prop.weight),
+            seed=self._seed(prop.name),
+            database_key=f"meca-conformance:{self.ctx.case_id}:{prop.name}".encode(),
+        )
         if self._escaped is not None:
             raise self._escaped
-        if minimal is None:
+        if minimal is None or not failures:
             return None
         shown = prop.show(minimal)
         failure = failures.get(shown) or next(reversed(failures.values()))

@@ -42,6 +42,7 @@ from conformance.checks import (
     messages_of,
     monitoring_period_conformance,
     position_reached,
+    precondition_refusal,
     reply_code_documented,
     status_after_command,
     syntax_error_rejected,
@@ -370,6 +371,27 @@ def _probe_example(driver: Driver, probe: Probe, planner: MotionPlanner | None) 
                 driver.known_state(activated=True)  # ClearMotion whatever was wrongly queued
 
 
+def _precondition_run(driver: Driver, unmet: str) -> Callable[[Invocation], None]:
+    """A valid invocation while the state its page requires is not there: refused with the
+    precondition's code (Table 1: [1005] not activated, [1026] activated; the check decides where the
+    page states no code); whatever a wrong acceptance changed is put back."""
+
+    def run(invocation: Invocation) -> None:
+        command = driver.specs.commands[invocation.name]
+        before = driver.read_setting(command, invocation.args) if _reads_back(command) else None
+        exchange = driver.exchange(invocation.text)
+        refused = exchange.code is not None and _is_refusal(driver.specs, exchange.code)
+        try:
+            driver.judge(precondition_refusal, command, unmet, exchange.message, exchange.transcript)
+            if refused:
+                _not_in_error(driver, "PROTO-ERROR-MODE-REJECTED-ON-RECEIPT-NO-ERROR", invocation.text)
+        finally:
+            if not refused:
+                driver.restore_setting(command, before)
+
+    return run
+
+
 def _base_args(driver: Driver, command: CommandSpec, planner: MotionPlanner | None) -> list[str]:
     """Valid arguments to break one at a time: a motion command's leave the robot where it is."""
     if planner is not None and command.category == "motion":
@@ -458,15 +480,34 @@ def _invalid_case(specs: SpecSet, suffix: str, *, queued: bool) -> Case:
                     enter=_entering(driver, ACTIVATED),
                 )
             )
+            if not queued:
+                for state, unmet in ((DEACTIVATED, ACTIVATED), (ACTIVATED, DEACTIVATED)):
+                    unmet_by = [c for c in commands if unmet in c.requires]
+                    if not unmet_by:
+                        continue
+                    driver.known_state(activated=state == ACTIVATED)
+                    runner.check(
+                        Property(
+                            name=f"precondition-{unmet}",
+                            strategy=invocations(specs, unmet_by),
+                            run=_precondition_run(driver, unmet),
+                            weight=0.2,
+                            prepare=_fresh(driver),
+                            enter=_entering(driver, state),
+                        )
+                    )
         finally:
             driver.known_state(activated=True)
             if planner is not None:
                 planner.return_home()
 
+    extra = [] if queued else ["CODE-1005", "CODE-1026"]
     return make_case(
         specs,
         f"GEN-INVALID/{suffix}",
-        f"Generated ({suffix} commands): invalid arguments, names and syntax get their documented code",
+        f"Generated ({suffix} commands): invalid arguments, names, syntax"
+        + ("" if queued else " and unmet preconditions")
+        + " get their documented code",
         run,
         requirements=[
             "PROTO-ARGUMENT-ERROR",
@@ -476,9 +517,10 @@ def _invalid_case(specs: SpecSet, suffix: str, *, queued: bool) -> Case:
             "PROTO-SYNTAX-ERROR",
             "CODE-1002",
             "PROTO-ERROR-MODE-REJECTED-ON-RECEIPT-NO-ERROR",
+            *extra,
         ],
         markers=["command", "code"],
-        needs=["motion"] if queued else [],
+        needs=["motion"] if queued else ["deactivation"],
         budget_s=90.0,
     )
 
