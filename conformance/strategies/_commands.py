@@ -117,9 +117,10 @@ def generatable(specs: SpecSet, command: CommandSpec) -> bool:
 
 
 def separators(count: int) -> st.SearchStrategy[tuple[str, ...]]:
-    """Separators between ``count + 1`` arguments: a comma, or a comma and blanks (§3.1.3: arguments
-    are "separated by commas and spaces (optional)", PROTO-COMMAND-SYNTAX)."""
-    return st.tuples(*[st.sampled_from([",", ", ", ",  "]) for _ in range(count)])
+    """Separators between ``count + 1`` arguments: a comma, or a comma and a blank (§3.1.3: arguments
+    are "separated by commas and spaces (optional)"; PROTO-COMMAND-SYNTAX: "a blank after a comma is
+    optional"). Other blanks are open forms (:attr:`ProbeKind.BLANK_ELSEWHERE`)."""
+    return st.tuples(*[st.sampled_from([",", ", "]) for _ in range(count)])
 
 
 def valid_arguments(specs: SpecSet, command: CommandSpec) -> st.SearchStrategy[tuple[str, ...]]:
@@ -196,13 +197,13 @@ class ProbeKind(enum.StrEnum):
     WRONG_ARITY = "wrong-arity"  # a count no reading accepts
     UNKNOWN_NAME = "unknown-name"  # [1001]
     SYNTAX = "syntax"  # a parenthesis omitted: [1002]
-    # Open: PROTO-ARGUMENT-NUMBERS, PROTO-COMMAND-CASE, PROTO-CONTROL-BLANKS and no rule at all.
+    # Open: what the rules of §3.1.3 do not state (OPEN_RULES names the rule that leaves each open).
     EXPONENT = "exponent"  # 5e1 for a value in range
     MANY_DECIMALS = "many-decimals"  # more than nine decimals, in range (§3.2 bounds the robot's only)
-    EMPTY_ARGUMENT = "empty-argument"  # Name(1,,2)
-    NON_ASCII = "non-ascii"
+    NON_ASCII = "non-ascii"  # a non-ASCII character after a number
     WRONG_CASE = "wrong-case"
-    BLANK_ELSEWHERE = "blank-elsewhere"  # a blank before a comma or the parenthesis
+    EMPTY_ARGUMENT = "empty-argument"  # Name(1,,2)
+    BLANK_ELSEWHERE = "blank-elsewhere"  # a blank before a comma or the parenthesis, two after a comma
 
 
 DECIDED_KINDS = frozenset(
@@ -215,14 +216,16 @@ DECIDED_KINDS = frozenset(
         ProbeKind.SYNTAX,
     }
 )
-#: The protocol rule that leaves each open kind open (protocol.yaml ``kind: open``).
+#: The protocol rule whose text leaves each open kind open: number spellings and case are ``kind:
+#: open`` rules of their own; the syntax rule states commas and one optional blank after a comma, and
+#: nothing of an empty argument or other blanks. What an endpoint does with them is recorded (a note).
 OPEN_RULES = {
     ProbeKind.EXPONENT: "PROTO-ARGUMENT-NUMBERS",
     ProbeKind.MANY_DECIMALS: "PROTO-ARGUMENT-NUMBERS",
-    ProbeKind.EMPTY_ARGUMENT: "PROTO-ARGUMENT-NUMBERS",
     ProbeKind.NON_ASCII: "PROTO-ARGUMENT-NUMBERS",
     ProbeKind.WRONG_CASE: "PROTO-COMMAND-CASE",
-    ProbeKind.BLANK_ELSEWHERE: "PROTO-CONTROL-BLANKS",
+    ProbeKind.EMPTY_ARGUMENT: "PROTO-COMMAND-SYNTAX",
+    ProbeKind.BLANK_ELSEWHERE: "PROTO-COMMAND-SYNTAX",
 }
 
 
@@ -448,6 +451,9 @@ def argument_probes(
                 )
             ),
         )
+    if len(base) >= 2:
+        two = Probe(f"{name}({',  '.join(base)})", name, ProbeKind.BLANK_ELSEWHERE, frozenset(), "two blanks")
+        options.add(ProbeKind.BLANK_ELSEWHERE, st.just(two))
     blank = Probe(
         f"{name} ({','.join(base)})", name, ProbeKind.BLANK_ELSEWHERE, frozenset(), "a blank before '('"
     )

@@ -592,7 +592,7 @@ def _open_case(specs: SpecSet) -> Case:
         requirements=[
             "PROTO-ARGUMENT-NUMBERS",
             "PROTO-COMMAND-CASE",
-            "PROTO-CONTROL-BLANKS",
+            "PROTO-COMMAND-SYNTAX",
             "PROTO-ERROR-MODE-REJECTED-ON-RECEIPT-NO-ERROR",
         ],
         markers=["command"],

@@ -109,7 +109,9 @@ def test_an_open_probe_expects_nothing_and_keeps_its_value_inside_the_range(data
     base = boundary_invocations(SPECS, command)[0].args
     probe = data.draw(argument_probes(SPECS, command, base, frozenset(OPEN_RULES)))
     assert not probe.decided and probe.expected == frozenset()
-    assert SPECS.requirements[OPEN_RULES[probe.kind]].kind == "open"
+    rule = SPECS.requirements[OPEN_RULES[probe.kind]]
+    # Spellings and case have open rules of their own; the syntax rule states no other blank.
+    assert rule.kind == "open" or rule.id == "PROTO-COMMAND-SYNTAX"
     if probe.kind in (ProbeKind.EXPONENT, ProbeKind.MANY_DECIMALS):
         text = parse_command(probe.text).command.args[probe.argument or 0]  # type: ignore[union-attr]
         assert domain_of(SPECS, command, probe.argument or 0).accepts(float(text)), probe
@@ -133,7 +135,7 @@ def test_a_wrong_case_name_differs_from_the_command_only_in_case(probe: Probe) -
 def test_arguments_are_separated_by_a_comma_and_optional_blanks_only(invocation: Invocation) -> None:
     text = invocation.text
     inner = text[text.index("(") + 1 : -1]
-    assert re.fullmatch(r"[^ ,]+(, {0,2}[^ ,]+)*", inner), text
+    assert re.fullmatch(r"[^ ,]+(, ?[^ ,]+)*", inner), text
 
 
 def _frames_of(writes: tuple[bytes, ...]) -> list[bytes]:
