@@ -36,6 +36,7 @@ from hypothesis import strategies as st
 from conformance.checks import (
     Deviation,
     Note,
+    cycle_timestamps,
     end_of_cycle_last,
     invalid_argument_rejected,
     is_for_mcs500,
@@ -83,6 +84,7 @@ from conformance.suite._command_cases import (
     STATE_BEFORE,
     STATUS_AFTER,
     UNDO,
+    _arguments,
     _is_refusal,
     _judge_reply,
     _readback_findings,
@@ -90,7 +92,6 @@ from conformance.suite._command_cases import (
 from conformance.suite._driver import ASYNCHRONOUS_CODES, EVENT_WAIT_S, Driver, background_codes
 from conformance.suite._generated import Property, PropertyRunner
 from conformance.suite._monitoring_cases import (
-    END_OF_CYCLE,
     _judge_periodic_set,
     _judge_stream,
     collect_cycles,
@@ -248,6 +249,7 @@ def _valid_example(driver: Driver, invocation: Invocation) -> None:
     """Send a valid invocation; judge its reply, its readback and the error state, then restore."""
     specs = driver.specs
     command = specs.commands[invocation.name]
+    driver.exercise(command.id)
     before = driver.read_setting(command, invocation.args) if command.readback else None
     exchange = driver.exchange(invocation.text)
     reported = len(driver.ctx.deviations)
@@ -294,8 +296,6 @@ def _valid_case(specs: SpecSet, suffix: str, *, queued: bool) -> Case:
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
         commands = generated_commands(specs, emulator=ctx.target.is_emulator, queued=queued)
-        for command in commands:
-            ctx.exercise(command.id)
         runner = PropertyRunner(ctx)
         states = [ACTIVATED] if queued else [DEACTIVATED, ACTIVATED]
         try:
@@ -305,13 +305,13 @@ def _valid_case(specs: SpecSet, suffix: str, *, queued: bool) -> Case:
         finally:
             driver.known_state(activated=True)
 
-    listed = [c.id for c in generated_commands(specs, emulator=True, queued=queued)]
     return make_case(
         specs,
         f"GEN-VALID/{suffix}",
         f"Generated valid {suffix} commands get no error, leave no error mode and read back as set",
         run,
-        requirements=[*listed, "PROTO-COMMAND-SYNTAX", "PROTO-QUEUED" if queued else "PROTO-INSTANTANEOUS"],
+        # Each command counts as exercised when an example sends it (its boundary examples send all).
+        requirements=["PROTO-COMMAND-SYNTAX"],
         markers=["command"],
         needs=["motion", "deactivation"] if queued else ["deactivation"],
         budget_s=90.0,
@@ -342,6 +342,8 @@ def _probe_example(driver: Driver, probe: Probe, planner: MotionPlanner | None) 
     back whatever a wrongly accepted probe changed."""
     specs = driver.specs
     command = specs.commands.get(probe.command) if probe.command else None
+    if command is not None:
+        driver.exercise(command.id)
     before = driver.read_setting(command) if command is not None and command.readback else None
     queued = command is not None and (command.execution == "queued" or command.category == "motion")
     joints = planner.joints() if planner is not None and queued else None
@@ -378,6 +380,7 @@ def _precondition_run(driver: Driver, unmet: str) -> Callable[[Invocation], None
 
     def run(invocation: Invocation) -> None:
         command = driver.specs.commands[invocation.name]
+        driver.exercise(command.id)
         before = driver.read_setting(command, invocation.args) if _reads_back(command) else None
         exchange = driver.exchange(invocation.text)
         refused = exchange.code is not None and _is_refusal(driver.specs, exchange.code)
@@ -396,8 +399,6 @@ def _base_args(driver: Driver, command: CommandSpec, planner: MotionPlanner | No
     """Valid arguments to break one at a time: a motion command's leave the robot where it is."""
     if planner is not None and command.category == "motion":
         return planner.still_args(command)
-    from conformance.suite._command_cases import _arguments
-
     return _arguments(driver.specs, command)
 
 
@@ -426,7 +427,8 @@ def _probe_strategy(
 def _explicit_probes(
     driver: Driver, commands: Sequence[CommandSpec], planner: MotionPlanner | None
 ) -> list[Probe]:
-    """Boundary examples of the invalid property: each command's value just past its first bound."""
+    """Boundary examples of the invalid property: for each command, its first bounded argument one step
+    above its upper bound (half the commands under the quick profile, all under the others)."""
     found: list[Probe] = []
     for command in commands:
         base = _base_args(driver, command, planner)
@@ -465,8 +467,6 @@ def _invalid_case(specs: SpecSet, suffix: str, *, queued: bool) -> Case:
                 c for c in specs.commands.values() if c.category == "motion" and c.name.startswith("Move")
             ]
         allowed = [c for c in commands if _allowed_in(c, ACTIVATED)]
-        for command in allowed:
-            ctx.exercise(command.id)
         runner = PropertyRunner(ctx)
         try:
             runner.check(
@@ -755,22 +755,14 @@ def _stream_case(specs: SpecSet) -> Case:
                         driver.control.send_raw(data)
                     driver.barrier(mark)
             received = collect_cycles(driver, monitor, STREAM_CYCLES, since=start, per_cycle_s=interval * 3)
-            cycles = [m for m in received if m.code == END_OF_CYCLE]
             messages = messages_of(received)
             _judge_stream(driver, received)
             driver.judge(end_of_cycle_last, messages, specs.codes, cycle_rule, cycle_section)
             driver.judge(timestamps_monotonic, messages, specs.codes, stamp_rule, stamp_section)
             _judge_periodic_set(driver, received, optional, set_rule, set_section)
-            stamps = [
-                int(values_of(m.message)[0])
-                for m in cycles
-                if m.message is not None and values_of(m.message)[0].isdigit()
-            ]
-            driver.judge(
-                monitoring_period_conformance, stamps, interval, interval_rule, interval_section, 0.25
-            )
 
         runner = PropertyRunner(ctx)
+        first = monitor.mark()
         runner.check(
             Property(
                 name="stream",
@@ -780,6 +772,11 @@ def _stream_case(specs: SpecSet) -> Case:
                 show=lambda batch: " ; ".join(str(item) for item in batch),
             )
         )
+        # The period over every cycle of the property, not per example: a cycle the endpoint skips
+        # because its own machine stalled (the emulator skips rather than bunches, a robot may too)
+        # would stretch the mean of six periods by a sixth, and of the whole property by little.
+        stamps = cycle_timestamps(messages_of(monitor.since(first)))
+        driver.judge(monitoring_period_conformance, stamps, interval, interval_rule, interval_section, 0.25)
 
     return make_case(
         specs,
@@ -921,7 +918,7 @@ def _motion_case(specs: SpecSet) -> Case:
         f"Generated MoveJoints within {MOTION_REACH:g} of the start, inside the joint limits less "
         f"{MARGIN:g}, reach their target",
         run,
-        requirements=["CMD-MoveJoints", "PROTO-QUEUED"],
+        requirements=["CMD-MoveJoints"],
         markers=["motion"],
         needs=["motion"],
         budget_s=60.0,

@@ -185,7 +185,8 @@ def test_a_deviation_repeated_on_every_message_of_a_kind_is_reported_once_with_i
     tmp_path: Path,
 ) -> None:
     with proxied_emulator([DropField(2026, 3, port="monitor")]) as endpoint:
-        code, report, _ = run_against(endpoint, "MON-DEFAULT-PERIODIC", tmp_path / "d")
+        # The fixed case alone (GEN-MONITORING-STREAM judges the same requirement).
+        code, report, _ = run_against(endpoint, "MON-DEFAULT-PERIODIC and not GEN-*", tmp_path / "d")
     assert code == 1
     (case,) = report["cases"]
     on_2026 = [d for d in case["deviations"] if d["requirement"] == "CODE-2026"]

@@ -37,9 +37,11 @@ HARD_TIMEOUT_S = 90.0
 #: Shared paths in few cases: the banners (both ports), an unknown command ([1001]), accepted and
 #: refused commands ([1005], [1003]), activation, a data request that needs activation, a motion, a
 #: monitoring case, one safety sequence (run only where the emulator's stimulus port is offered) and
-#: PROTO-MESSAGE-FORMAT, which judges every message of the run (grammar, framing, ASCII).
+#: PROTO-MESSAGE-FORMAT, which judges every message of the run (grammar, framing, ASCII). The generated
+#: cases that name these requirements are left out (their examples would only repeat the paths).
 SELECTION = ",".join(
-    [
+    f"{term} and not GEN-*"
+    for term in [
         "PROTO-BANNER*",
         "PROTO-UNKNOWN-COMMAND",
         "CMD-GetJointVel",

@@ -19,8 +19,11 @@ def test_every_case_id_is_unique_and_starts_with_a_requirement_of_the_spec() -> 
     ids = [case.id for case in cases]
     assert len(ids) == len(set(ids))
     for case in cases:
-        # Transcript cases are named by the transcript's id (docs/transcripts.md), TX-<section>-…
-        assert case.id.startswith("TX-") or case.id.split("/", 1)[0] in specs().requirements, case.id
+        # Transcript cases are named by the transcript's id (docs/transcripts.md), TX-<section>-…, and
+        # generated cases by their property, GEN-… (docs/generated.md): both list real requirements.
+        named = case.id.startswith(("TX-", "GEN-"))
+        assert named or case.id.split("/", 1)[0] in specs().requirements, case.id
+        assert case.requirements, case.id
         assert set(case.requirements) <= set(specs().requirements), case.id
 
 
