@@ -206,7 +206,6 @@ class CaseContext:
         self.deviations: list[Deviation] = []
         self.notes: list[Note] = []
         self.exercised: set[str] = set()
-        self.released_control = False
         #: A generated case sets these: the examples it ran, and the recorder span of its minimal failing
         #: example (its transcript is then that example's, not the whole case's: docs/generated.md).
         self.examples_run: int | None = None
@@ -295,7 +294,6 @@ class CaseContext:
     def release_control(self) -> None:
         """Close the shared session (for cases about connection rules); the next case reconnects."""
         self._check_alive()
-        self.released_control = True
         self._session.drop()
 
     def _own(self, channel: Any) -> Any:

@@ -27,6 +27,7 @@ back, and on a real robot never a persistent setting.
 
 from __future__ import annotations
 
+import itertools
 from collections import Counter
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING
@@ -76,14 +77,9 @@ from conformance.strategies import (
 from conformance.suite._cases import make_case, rule
 from conformance.suite._command_cases import (
     BARRIER_COMMAND,
-    CLEANUP,
     NOT_RESTORED,
     PROGRAM_COMMANDS,
     SAFE_ARGS,
-    SETUP,
-    STATE_BEFORE,
-    STATUS_AFTER,
-    UNDO,
     _arguments,
     _is_refusal,
     _judge_reply,
@@ -121,11 +117,15 @@ ACTIVATED, DEACTIVATED = "activated", "deactivated"
 
 
 # ---------------------------------------------------------------------------------------------- selection
-def _restorable(command: CommandSpec) -> bool:
+def _restorable(specs: SpecSet, command: CommandSpec) -> bool:
     """A command whose effect a case can put back: a query, or a setter with a readback that is not the
-    status (state changes are the fixed cases'), needing no set-up and no undo step of its own."""
+    status, changing no activation or simulation mode, leaving no stated [2007] field, needing no
+    set-up and no undo step of its own (specs/states.yaml: those are the fixed cases')."""
     name = command.name
-    if name in STATE_BEFORE or name in STATUS_AFTER or name in UNDO or name in SETUP or name in CLEANUP:
+    model, args = specs.state_model, _arguments(specs, command)
+    if model.activation_before(name) is not None or model.status_after(name):
+        return False
+    if model.undo(name, args) or model.setup(name, args) or model.cleanup(name, args):
         return False
     if name in SAFE_ARGS or name in NOT_RESTORED or name in PROGRAM_COMMANDS or name in MONITORING_SETTERS:
         return False
@@ -142,7 +142,7 @@ def generated_commands(specs: SpecSet, *, emulator: bool, queued: bool) -> list[
     that is not an emulator, no persistent setting (a real robot keeps it across power-off)."""
     chosen: list[CommandSpec] = []
     for command in specs.commands.values():
-        if not is_for_mcs500(command) or not _restorable(command) or not generatable(specs, command):
+        if not is_for_mcs500(command) or not generatable(specs, command) or not _restorable(specs, command):
             continue
         if command.name.startswith("Move") or command.name == "SetCheckpoint":
             continue  # moves and checkpoints have their own properties
@@ -760,9 +760,16 @@ def _stream_case(specs: SpecSet) -> Case:
             driver.judge(end_of_cycle_last, messages, specs.codes, cycle_rule, cycle_section)
             driver.judge(timestamps_monotonic, messages, specs.codes, stamp_rule, stamp_section)
             _judge_periodic_set(driver, received, optional, set_rule, set_section)
+            stamps = cycle_timestamps(messages)
+            periods.extend(b - a for a, b in itertools.pairwise(stamps))
 
+        # The periods between consecutive cycles inside the examples' windows, judged together at the
+        # end: a mean of six periods is stretched by a sixth by one cycle the endpoint skips because its
+        # machine stalled (the emulator skips rather than bunches, a robot may too), a mean of all by
+        # little. Between examples the suite itself draws and shrinks (the bundled emulator shares its
+        # process): those stretches are not the endpoint's period.
+        periods: list[int] = []
         runner = PropertyRunner(ctx)
-        first = monitor.mark()
         runner.check(
             Property(
                 name="stream",
@@ -772,11 +779,11 @@ def _stream_case(specs: SpecSet) -> Case:
                 show=lambda batch: " ; ".join(str(item) for item in batch),
             )
         )
-        # The period over every cycle of the property, not per example: a cycle the endpoint skips
-        # because its own machine stalled (the emulator skips rather than bunches, a robot may too)
-        # would stretch the mean of six periods by a sixth, and of the whole property by little.
-        stamps = cycle_timestamps(messages_of(monitor.since(first)))
-        driver.judge(monitoring_period_conformance, stamps, interval, interval_rule, interval_section, 0.25)
+        if runner.examples:  # windows that waited for cycles (none ran: nothing to judge)
+            stamps = list(itertools.accumulate(periods, initial=0))  # the windows' periods end to end
+            driver.judge(
+                monitoring_period_conformance, stamps, interval, interval_rule, interval_section, 0.25
+            )
 
     return make_case(
         specs,

@@ -11,10 +11,10 @@ from typing import Any
 import pytest
 from engine_fakes import run_args
 
-from conformance.cli import build_parser
+from conformance.app import run_suite
+from conformance.cli import build_parser, main, run_config
 from conformance.emulator import EmulatorConfig, EmulatorThread
-from conformance.engine import Runner, RunOptions, Target, TransportChannelFactory, run_main
-from conformance.engine._main import _options
+from conformance.engine import Runner, RunOptions, Target, TransportChannelFactory
 from conformance.engine._options import Profile
 from conformance.spec import load_specs
 from conformance.suite import collect_cases
@@ -30,8 +30,8 @@ def _report(report_dir: Path) -> dict[str, Any]:
 def test_a_run_prints_and_stores_the_seed_and_counts_the_examples_of_each_generated_case(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    args = run_args(tmp_path, select="GEN-* or CMD-GetRobotSerial", seed=5)
-    assert run_main(args) == 0
+    config = run_args(tmp_path, select="GEN-* or CMD-GetRobotSerial", seed=5)
+    assert run_suite(config) == 0
     assert "profile: quick, seed: 5" in capsys.readouterr().out
     report = _report(tmp_path)
     assert report["suite"]["seed"] == 5
@@ -73,14 +73,14 @@ def test_on_a_real_target_without_allow_motion_the_generated_motion_cases_are_sk
 ) -> None:
     config = EmulatorConfig(host="127.0.0.1", control_port=0, monitor_port=0, stimulus_port=0)
     with EmulatorThread(config) as emulator:
-        args = run_args(
+        config = run_args(
             tmp_path,
             select="GEN-*",
             target="127.0.0.1",
             control_port=emulator.control_port,
             monitor_port=emulator.monitor_port,
         )
-        assert run_main(args) == 0
+        assert run_suite(config) == 0
     cases = {entry["id"]: entry for entry in _report(tmp_path)["cases"]}
     for case_id in MOTION_CASES:
         assert cases[case_id]["outcome"] == "skipped", cases[case_id]
@@ -93,22 +93,23 @@ def test_an_examples_db_that_is_a_file_is_a_usage_error(
 ) -> None:
     file = tmp_path / "db"
     file.write_text("not a directory")
-    assert run_main(run_args(tmp_path / "report", examples_db=file, select="GEN-FRAMES")) == 2
+    argv = ["run", "--examples-db", str(file), "--select", "GEN-FRAMES", "--report-dir", str(tmp_path / "r")]
+    assert main(argv) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "--examples-db: not a directory" in err[0], err
 
 
 def test_examples_db_and_shrink_reach_the_run_options(tmp_path: Path) -> None:
     args = build_parser().parse_args(["run", "--examples-db", str(tmp_path), "--shrink", "--seed", "3"])
-    options = _options(args, emulated=False)
+    options = run_config(args).run_options(emulated=False)
     assert options.examples_db == str(tmp_path) and options.shrink is True and options.seed == 3
     assert options.shrinks(emulated=False)
-    plain = _options(build_parser().parse_args(["run"]), emulated=False)
+    plain = run_config(build_parser().parse_args(["run"])).run_options(emulated=False)
     assert plain.examples_db is None and not plain.shrinks(emulated=False) and plain.shrinks(emulated=True)
 
 
 def test_a_dry_run_lists_the_generated_cases_without_connecting(capsys: pytest.CaptureFixture[str]) -> None:
-    assert run_main(run_args(Path("unused"), select="GEN-*", dry_run=True)) == 0
+    assert run_suite(run_args(Path("unused"), select="GEN-*", dry_run=True)) == 0
     out = capsys.readouterr().out
     for case_id in ("GEN-VALID/instantaneous", "GEN-FRAMES", "GEN-MONITORING-STREAM"):
         assert f"\n{case_id}  " in out
