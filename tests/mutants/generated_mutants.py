@@ -12,19 +12,19 @@ from dataclasses import dataclass
 from typing import Any
 
 from conformance.emulator import CommandRefused, Emulator, Robot
-from conformance.emulator._catalog import CommandRule
 from conformance.emulator._robot import Value
 from conformance.emulator._server import ControlConnection
 from conformance.protocol import Command
+from conformance.spec import CommandSpec
 
 
 class JointLimitsQueryOffByOne(Robot):
     """GetJointLimits(n) refuses its upper bound n = 4 with [1003]: an off-by-one range check
     (``n < 4`` for DR › GetJointLimits' 1 ≤ n ≤ 4). The fixed cases ask for joint 1 and send 0 and 5."""
 
-    def validate_arguments(self, rule: CommandRule | None, args: tuple[str, ...]) -> tuple[Value, ...]:
-        values = super().validate_arguments(rule, args)
-        if rule is not None and rule.name == "GetJointLimits" and values and values[0] == 4:
+    def validate_arguments(self, spec: CommandSpec | None, args: tuple[str, ...]) -> tuple[Value, ...]:
+        values = super().validate_arguments(spec, args)
+        if spec is not None and spec.name == "GetJointLimits" and values and values[0] == 4:
             raise CommandRefused(1003)
         return values
 
@@ -44,9 +44,9 @@ class CheckpointMaxRefused(Robot):
     """SetCheckpoint(8000) is refused with [1003]: the range check excludes MC › SetCheckpoint's upper
     bound (1–8000). The fixed cases use ids from 7001 up, one per checkpoint, and never reach 8000."""
 
-    def validate_arguments(self, rule: CommandRule | None, args: tuple[str, ...]) -> tuple[Value, ...]:
-        values = super().validate_arguments(rule, args)
-        if rule is not None and rule.name == "SetCheckpoint" and values and values[0] == 8000:
+    def validate_arguments(self, spec: CommandSpec | None, args: tuple[str, ...]) -> tuple[Value, ...]:
+        values = super().validate_arguments(spec, args)
+        if spec is not None and spec.name == "SetCheckpoint" and values and values[0] == 8000:
             raise CommandRefused(1003)
         return values
 
