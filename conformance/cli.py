@@ -12,6 +12,7 @@ import argparse
 import os
 import sys
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -66,6 +67,18 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--report-dir", type=Path, default=Path("conformance-report"), metavar="DIR")
     run.add_argument("--profile", choices=["quick", "standard", "thorough"], default="standard")
     run.add_argument("--seed", type=int, default=0, metavar="N")
+    run.add_argument(
+        "--examples-db",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="Hypothesis example database of the generated cases (their last failures are tried first)",
+    )
+    run.add_argument(
+        "--shrink",
+        action="store_true",
+        help="shrink failing generated examples on a target other than the bundled emulator",
+    )
     run.add_argument("--allow-motion", action="store_true", help="allow motion commands on a real target")
     run.add_argument("--baseline", type=Path, default=None, metavar="FILE")
     run.add_argument("--select", default=None, metavar="EXPR", help="only cases whose id matches EXPR")
@@ -178,6 +191,8 @@ OPTION_NAMES = {
     "specs_dir": "--specs",
     "checks": "--checks",
     "exclude_checks": "--exclude-checks",
+    "examples_db": "--examples-db",
+    "shrink": "--shrink",
 }
 
 
@@ -185,7 +200,7 @@ def run_config(args: argparse.Namespace) -> RunConfig:
     """The run that ``meca-conformance run …`` asks for (raises ConfigError on a bad value)."""
     from conformance.app._config import names_option
 
-    return _config(
+    config = _config(
         args,
         seed=args.seed,
         velocity=args.velocity,
@@ -193,6 +208,7 @@ def run_config(args: argparse.Namespace) -> RunConfig:
         checks=names_option(args.checks),
         exclude_checks=names_option(args.exclude_checks) or (),
     )
+    return replace(config, examples_db=args.examples_db, shrink=args.shrink)
 
 
 def replay_config(args: argparse.Namespace) -> RunConfig:

@@ -43,6 +43,7 @@ OPTION_NAMES = {
     "specs_dir": "--conformance-specs",
     "checks": "--conformance-checks",
     "exclude_checks": "--conformance-exclude-checks",
+    "examples_db": "--conformance-examples-db",
 }
 _STATE = pytest.StashKey["_PluginState"]()
 _SUITE_DIRECTORY = pytest.StashKey[Path | None]()
@@ -59,6 +60,7 @@ def pytest_addoption(parser: pytest.Parser) -> None:
     group.addoption("--allow-motion", action="store_true", help="allow motion commands on a real target")
     group.addoption("--conformance-profile", choices=["quick", "standard", "thorough"], default="standard")
     group.addoption("--conformance-seed", type=int, default=0, metavar="N")
+    group.addoption("--conformance-examples-db", default=None, metavar="DIR", help="Hypothesis database")
     group.addoption("--conformance-velocity", type=float, default=None, metavar="PERCENT")
     group.addoption(
         "--conformance-max-duration",
@@ -108,6 +110,7 @@ def run_config(config: pytest.Config) -> RunConfig:
         specs_dir=path("conformance_specs"),
         checks=names_option(config.getoption("conformance_checks")),
         exclude_checks=names_option(config.getoption("conformance_exclude_checks")) or (),
+        examples_db=path("conformance_examples_db"),
     )
 
 

@@ -83,6 +83,10 @@ class RunConfig:
     checks: tuple[str, ...] | None = None
     #: Names or globs of checks not to apply (``--exclude-checks``), taken away from ``checks``.
     exclude_checks: tuple[str, ...] = ()
+    #: Hypothesis' example database of the generated cases (``--examples-db``); ``None``: none is kept.
+    examples_db: Path | None = None
+    #: Shrink failing generated examples on a target other than the bundled emulator (``--shrink``).
+    shrink: bool = False
 
     def __post_init__(self) -> None:
         if self.target is not None and not self.target.strip():
@@ -102,6 +106,8 @@ class RunConfig:
         bound = self.max_duration_s
         if bound is not None and not (math.isfinite(bound) and bound > 0):
             raise ConfigError("max_duration_s", f"must be a number of seconds more than 0, not {bound:g}")
+        if self.examples_db is not None and self.examples_db.exists() and not self.examples_db.is_dir():
+            raise ConfigError("examples_db", f"not a directory: {self.examples_db}")
         if self.select is not None:
             try:
                 compile_selection(self.select)
@@ -146,6 +152,8 @@ class RunConfig:
             dry_run=self.dry_run,
             max_duration_s=self.max_duration_s,
             checks=self.selected_checks(),
+            examples_db=str(self.examples_db) if self.examples_db is not None else None,
+            shrink=True if self.shrink else None,  # None: shrink only against the bundled emulator
         )
 
 
