@@ -18,6 +18,13 @@ from conformance.checks._enforcement import (
     enforcement_problems,
 )
 from conformance.checks._findings import Deviation, Finding, Note, locate, merge_findings
+from conformance.checks._frames import FrameExpectation, frames_answered_in_order
+from conformance.checks._invocations import (
+    is_refusal,
+    open_forms_recorded,
+    refused_motion_not_carried_out,
+    valid_invocation_accepted,
+)
 from conformance.checks._listing import checks_lines, checks_listing, checks_main
 from conformance.checks._liveness import monitoring_port_served, silence_while_alive
 from conformance.checks._messages import (
@@ -115,6 +122,7 @@ __all__ = [
     "Deviation",
     "ExpectedMessage",
     "Finding",
+    "FrameExpectation",
     "Note",
     "Observed",
     "ObservedMessage",
@@ -143,9 +151,11 @@ __all__ = [
     "error_mode_entered",
     "first_int",
     "floats_of",
+    "frames_answered_in_order",
     "generic_codes",
     "invalid_argument_rejected",
     "is_for_mcs500",
+    "is_refusal",
     "joint_positions_within_limits",
     "locate",
     "merge_findings",
@@ -158,6 +168,7 @@ __all__ = [
     "motion_not_answered",
     "no_blanks_on_monitoring_port",
     "observe_stream",
+    "open_forms_recorded",
     "overlong_command_rejected",
     "payload_conforms",
     "periodic_codes",
@@ -168,6 +179,7 @@ __all__ = [
     "queued_setting_in_order",
     "refused_during_step",
     "refused_in_error_mode",
+    "refused_motion_not_carried_out",
     "registered_checks",
     "replies_for_arguments",
     "reply_as_documented",
@@ -192,6 +204,7 @@ __all__ = [
     "timestamp_of",
     "timestamps_monotonic",
     "unknown_command_rejected",
+    "valid_invocation_accepted",
     "values_of",
     "variant_handled",
 ]

@@ -29,30 +29,34 @@ from __future__ import annotations
 
 import itertools
 from collections import Counter
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 from hypothesis import strategies as st
 
 from conformance.checks import (
-    Deviation,
-    Note,
+    checkpoint_reported,
     cycle_timestamps,
     end_of_cycle_last,
+    frames_answered_in_order,
     invalid_argument_rejected,
     is_for_mcs500,
     messages_of,
     monitoring_period_conformance,
+    open_forms_recorded,
     position_reached,
     precondition_refusal,
+    refused_motion_not_carried_out,
     reply_code_documented,
+    setting_reads_back,
     status_after_command,
     syntax_error_rejected,
     timestamps_monotonic,
     unknown_command_rejected,
+    valid_invocation_accepted,
     values_of,
 )
-from conformance.engine._wording import shown_message
 from conformance.strategies import (
     DECIDED_KINDS,
     OPEN_RULES,
@@ -79,11 +83,11 @@ from conformance.suite._command_cases import (
     BARRIER_COMMAND,
     NOT_RESTORED,
     PROGRAM_COMMANDS,
+    READBACK_TOLERANCE,
     SAFE_ARGS,
     _arguments,
     _is_refusal,
     _judge_reply,
-    _readback_findings,
 )
 from conformance.suite._driver import ASYNCHRONOUS_CODES, EVENT_WAIT_S, Driver, background_codes
 from conformance.suite._generated import Property, PropertyRunner
@@ -215,28 +219,16 @@ def _refused(
     reply: ReceivedMessage | None,
     success: str | None = None,
 ) -> None:
-    """A valid invocation was refused. ``success`` names the success code(s) in brackets, so that the
-    transcript of the example expects them where the refusal came (transcripts._record)."""
+    """Judge that a valid invocation was not refused. ``success`` names the success code(s) in brackets,
+    so that the transcript of the example expects them where the refusal came (transcripts._record)."""
     message = reply.message if reply is not None else None
-    if success is None:
-        codes = " or ".join(f"[{code}]" for code in command.replies)
-        success = codes or "no refusal"
-    driver.report(
-        Deviation(
-            command.id,
-            command.section,
-            f"{success} for {invocation.text} (its arguments are inside the documented ranges)",
-            str(message),
-            f"{command.name} refused a valid invocation: {invocation.text}",
-        )
-    )
+    driver.judge(valid_invocation_accepted, command, invocation.text, message, driver.specs.codes, success)
 
 
 def _not_in_error(driver: Driver, requirement: str, after: str) -> None:
     """PROTO-ERROR-MODE-REJECTED-ON-RECEIPT-NO-ERROR (§3.2.1) and, for valid commands, the command's own:
     the robot is not in error mode after ``after``."""
-    _, section = rule(driver.specs, requirement)
-    driver.judge(status_after_command, driver.status_message(), {"es": 0}, requirement, section, after)
+    driver.judge(status_after_command, driver.status_message(), {"es": 0}, requirement, after)
 
 
 # ---------------------------------------------------------------------------------------------- GEN-VALID
@@ -258,9 +250,9 @@ def _valid_example(driver: Driver, invocation: Invocation) -> None:
         if not success and len(driver.ctx.deviations) == reported:  # one deviation per reply
             _refused(driver, command, invocation, exchange.reply)
         if success and _reads_back(command):
-            driver.report(
-                *_readback_findings(command, invocation.args, driver.read_setting(command, invocation.args))
-            )
+            read = driver.read_setting(command, invocation.args)
+            tolerance = READBACK_TOLERANCE.get(command.name, 1e-6)
+            driver.judge(setting_reads_back, command, invocation.args, read, tolerance)
         _not_in_error(driver, command.id, invocation.text)
     finally:
         if success:
@@ -325,12 +317,10 @@ def _judge_probe(
     specs = driver.specs
     message = reply.message if reply is not None else None
     if probe.kind is ProbeKind.UNKNOWN_NAME:
-        requirement, section = rule(specs, "PROTO-UNKNOWN-COMMAND")
-        driver.judge(unknown_command_rejected, probe.text, message, requirement, section, entries)
+        driver.judge(unknown_command_rejected, probe.text, message, "PROTO-UNKNOWN-COMMAND", entries)
         return
     if probe.kind is ProbeKind.SYNTAX:
-        requirement, section = rule(specs, "PROTO-SYNTAX-ERROR")
-        driver.judge(syntax_error_rejected, probe.text, message, requirement, section, entries)
+        driver.judge(syntax_error_rejected, probe.text, message, "PROTO-SYNTAX-ERROR", entries)
         return
     command = specs.commands[probe.command or ""]
     range_error = next(iter(probe.expected - {1003}), None)
@@ -355,17 +345,10 @@ def _probe_example(driver: Driver, probe: Probe, planner: MotionPlanner | None) 
             _not_in_error(driver, "PROTO-ERROR-MODE-REJECTED-ON-RECEIPT-NO-ERROR", probe.text)
         if joints is not None and planner is not None and command is not None:
             after = planner.joints()
-            if any(abs(a - b) > POSITION_TOLERANCE for a, b in zip(after, joints, strict=False)):
-                planner.moved = True
-                driver.report(
-                    Deviation(
-                        command.id,
-                        command.section,
-                        f"no motion after {probe.text} (refused)",
-                        f"joints {joints} -> {after}",
-                        f"an invalid {command.name} moved the robot",
-                    )
-                )
+            planner.moved = planner.moved or list(after) != list(joints)  # put back whatever moved
+            driver.judge(
+                refused_motion_not_carried_out, command, probe.text, joints, after, POSITION_TOLERANCE
+            )
     finally:
         if not refused and command is not None:
             driver.restore_setting(command, before)
@@ -569,20 +552,11 @@ def _open_case(specs: SpecSet) -> Case:
             )
         finally:
             driver.known_state(activated=True)
-        by_rule: dict[str, list[str]] = {}
+        by_rule: dict[str, dict[str, Mapping[str, int]]] = {}
         for kind, answers in sorted(tally.items()):
-            shown = ", ".join(f"{answer} ×{count}" for answer, count in answers.most_common())
-            by_rule.setdefault(OPEN_RULES[kind], []).append(f"{kind.value}: {shown}")
-        for requirement_id, lines in by_rule.items():
-            requirement, section = rule(specs, requirement_id)
-            driver.report(
-                Note(
-                    requirement,
-                    section,
-                    "; ".join(lines),
-                    "generated forms the manual leaves open (recorded only)",
-                )
-            )
+            by_rule.setdefault(OPEN_RULES[kind], {})[kind.value] = answers
+        for requirement, answers_by_kind in by_rule.items():
+            driver.judge(open_forms_recorded, requirement, answers_by_kind)
 
     return make_case(
         specs,
@@ -617,54 +591,10 @@ def _frame_requirement(driver: Driver, requirement: str) -> str:
 
 
 def _judge_frames(driver: Driver, plan: FramePlan, replies: Sequence[ReceivedMessage]) -> None:
-    """Each frame's reply in order; a frame the manual gives no single code for takes any Table 1
-    refusal; an empty frame may go unanswered. The first mismatch is reported (the order is lost after
-    it): a frame whose place the next frame's reply took got no reply at all."""
-    specs = driver.specs
-    queue = list(replies)
-    answered: list[int] = []  # codes of the frames answered so far (where a missing one belongs)
-    for position, frame in enumerate(plan.frames, start=1):
-        requirement, section = rule(specs, _frame_requirement(driver, frame.requirement))
-        reply = queue[0] if queue else None
-        if reply is not None and reply.code in frame.codes:
-            answered.append(queue.pop(0).code or 0)
-            continue
-        if frame.optional:
-            continue
-        if (
-            reply is not None
-            and not frame.exact
-            and reply.code is not None
-            and _is_refusal(specs, reply.code)
-        ):
-            answered.append(queue.pop(0).code or 0)
-            continue
-        later = [f for f in plan.frames[position:] if reply is not None and reply.code in f.codes]
-        dropped = reply is None or bool(later)
-        wanted = " or ".join(f"[{code}]" for code in sorted(frame.codes))
-        before = f"[{answered[-1]}] then " if dropped and answered else ""
-        observed = "no reply" if dropped else shown_message(reply) if reply is not None else "no reply"
-        driver.report(
-            Deviation(
-                requirement,
-                section,
-                f"{before}{wanted}: frame {position} of {len(plan.frames)} ({frame.text!r}) answered",
-                observed if not dropped or reply is None else f"no reply (the next was {reply.code})",
-                f"a {plan.kind.value} write was not answered frame by frame: {plan}",
-            )
-        )
-        return
-    if queue:
-        requirement, section = rule(specs, "PROTO-TERMINATOR-NUL")
-        driver.report(
-            Deviation(
-                requirement,
-                section,
-                f"{len(plan.frames)} replies (one per frame)",
-                f"{len(replies)} replies: {[shown_message(m) for m in replies][:6]}",
-                f"a {plan.kind.value} write got more replies than it has frames: {plan}",
-            )
-        )
+    """Each frame's reply in order (frames_answered_in_order), on the requirement this endpoint is
+    judged by for it."""
+    frames = [replace(f, requirement=_frame_requirement(driver, f.requirement)) for f in plan.frames]
+    driver.judge(frames_answered_in_order, frames, replies, driver.specs.codes, str(plan), plan.kind.value)
 
 
 def _frames_case(specs: SpecSet) -> Case:
@@ -739,7 +669,6 @@ def _stream_case(specs: SpecSet) -> Case:
             st.sampled_from([syntax_probe(q.text[:-2], ()).text for q in queries]),
         )
         sent = st.one_of(texts, frame_plans(queries, known, 64))
-        interval_rule, interval_section = rule(specs, "MON-INTERVAL")
         cycle_rule, cycle_section = rule(specs, "MON-END-OF-CYCLE")
         stamp_rule, stamp_section = rule(specs, "MON-TIMESTAMP-MONOTONIC")
         set_rule, set_section = rule(specs, "MON-DEFAULT-PERIODIC")
@@ -781,9 +710,7 @@ def _stream_case(specs: SpecSet) -> Case:
         )
         if runner.examples:  # windows that waited for cycles (none ran: nothing to judge)
             stamps = list(itertools.accumulate(periods, initial=0))  # the windows' periods end to end
-            driver.judge(
-                monitoring_period_conformance, stamps, interval, interval_rule, interval_section, 0.25
-            )
+            driver.judge(monitoring_period_conformance, stamps, interval, "MON-INTERVAL", 0.25)
 
     return make_case(
         specs,
@@ -811,7 +738,6 @@ def _checkpoint_case(specs: SpecSet) -> Case:
         driver.known_state(activated=True)
         domain = domain_of(specs, command, 0)
         code = specs.codes.get(3030)
-        requirement, section = (command.id, command.section)
 
         def example(number: str) -> None:
             mark = driver.control.mark()
@@ -828,15 +754,8 @@ def _checkpoint_case(specs: SpecSet) -> Case:
                 )
             except DeadlineExceeded as silence:
                 ctx.judge_silence(silence)
-                driver.report(
-                    Deviation(
-                        requirement,
-                        section,
-                        f"[3030][{number}] once the queue reaches SetCheckpoint({number})",
-                        "no [3030] for it",
-                        f"checkpoint {number} (inside 1–8000) was never reported reached",
-                    )
-                )
+                window = messages_of(driver.control.since(mark))
+                driver.judge(checkpoint_reported, [int(number)], window, False)
             if code is not None:
                 ctx.exercise(code.id)
 
@@ -899,7 +818,7 @@ def _motion_case(specs: SpecSet) -> Case:
                 return
             planner.checkpoint()
             reached = driver.exchange("GetRtTargetJointPos()").message
-            driver.judge(position_reached, reached, target, POSITION_TOLERANCE, command.id, command.section)
+            driver.judge(position_reached, reached, target, POSITION_TOLERANCE, command.id)
             _not_in_error(driver, command.id, invocation.text)
 
         runner = PropertyRunner(ctx)
