@@ -55,9 +55,11 @@ def _over(limit: int, ctx: FakeContext, seen: list[int]) -> Property[int]:
         seen.append(x)
         ctx.recorder.record("control", "tx", f"X({x})\0".encode(), 10000, 1)
         if x >= limit:
-            ctx.report(Deviation("CMD-X", "3", f"x < {limit}", str(x), f"x is {x}"))
+            ctx.report(
+                Deviation(requirement="CMD-X", expected=f"x < {limit}", observed=str(x), message=f"x is {x}")
+            )
         else:
-            ctx.report(Note("CMD-X", "3", str(x), "below"))
+            ctx.report(Note(requirement="CMD-X", observed=str(x), message="below"))
 
     return Property(name="over", strategy=st.integers(0, 10**6), run=run, show=lambda x: f"X({x})")
 
