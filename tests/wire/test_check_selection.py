@@ -12,7 +12,12 @@ BEYOND_LIMIT = Mutant(
     "monitoring [2026] reports theta1 beyond its limit",
     (RewriteBody(2026, pattern=r"^[^,]+", repl="170", port="monitor"),),
     frozenset({"CODE-2026"}),
-    f"PROTO-MESSAGE-FORMAT,MON-DEFAULT-PERIODIC,{SHARED}",
+    # The fixed cases alone: GEN-MONITORING-STREAM also names MON-DEFAULT-PERIODIC, and its period
+    # verdict, taken over a proxy on a loaded machine, is no part of what the selection shows.
+    ",".join(
+        f"{term} and not GEN-*"
+        for term in ["PROTO-MESSAGE-FORMAT", "MON-DEFAULT-PERIODIC", *SHARED.split(",")]
+    ),
 )
 
 
