@@ -10,7 +10,7 @@ import sys
 import time
 from pathlib import Path
 
-from conformance.engine import Case, CaseResult, Outcome, RunRecord
+from conformance.engine import Case, CaseResult, Outcome, RunRecord, motion_command_names
 from conformance.engine._channels import describe_error
 from conformance.reporting._coverage import WireTally
 from conformance.reporting._json import write_report_json
@@ -73,10 +73,15 @@ class ReportWriter:
         from conformance.transcripts import dump_transcript
         from conformance.transcripts._record import failing_case_transcript, transcript_file_name
 
+        motion_commands: frozenset[str] = frozenset()
+        periodic_codes: frozenset[int] = frozenset()
         for result in run.results:
             if result.outcome not in FAILED_OUTCOMES or result.case_id in self._transcripts_written:
                 continue
             self._transcripts_written.add(result.case_id)
+            if not motion_commands and run.specs is not None:
+                motion_commands = motion_command_names(run.specs.commands.values())
+                periodic_codes = frozenset(code for code, spec in run.specs.codes.items() if spec.prd)
             first, end = result.transcript_span
             document = failing_case_transcript(
                 result.case_id,
@@ -86,6 +91,8 @@ class ReportWriter:
                 tuple(run.recorder.entries[first:end]),
                 result.deviations,
                 result.reason,
+                motion_commands=motion_commands,
+                periodic_codes=periodic_codes,
             )
             path = self.report_dir / transcript_file_name(result.case_id)
             try:

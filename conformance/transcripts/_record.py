@@ -3,18 +3,22 @@
 It sends what the case sent, byte for byte, on connections named after the recorded ones, drives the
 same stimuli, and expects what a conformant robot must answer: the codes the endpoint sent, except that
 where a deviation names what was expected (its ``expected`` and ``observed`` texts carry codes) the
-expected code replaces the wrong one, or is added where nothing came. Monitoring data is not expected
-(periodic messages differ from run to run) unless a deviation is about it. Replayed by
+expected code replaces the wrong one, or is added where nothing came. On a monitoring connection the
+codes of the state changes and events that came after something was sent or stimulated are expected,
+each once and in any order (their count and order depend on timing); periodic data and the state sent
+on connection are not (they differ from run to run and between endpoints, MON-STATE-ON-CONNECT-SET).
+A transcript that sends a motion command needs motion, like the case did. Replayed by
 ``meca-conformance replay`` against the same or another endpoint, without the seed or the suite.
 """
 
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from typing import Any
 
 from conformance.checks import Deviation
+from conformance.engine import MotionGuard, MotionNotAllowed
 from conformance.protocol import Frame, FrameDecoder, parse_message
 from conformance.transcript import TranscriptEntry
 
@@ -38,8 +42,10 @@ def _command_name(requirement: str) -> str | None:
 
 
 class _Builder:
-    def __init__(self, start: float) -> None:
+    def __init__(self, start: float, periodic_codes: Collection[int] = frozenset()) -> None:
         self.start = start
+        self.periodic_codes = frozenset(periodic_codes)
+        self.triggered: set[str] = set()  # monitoring connections past their state on connection
         self.steps: list[dict[str, Any]] = []
         self.names: dict[tuple[str, int], str] = {}
         self.decoders: dict[str, FrameDecoder] = {}
@@ -60,13 +66,17 @@ class _Builder:
                 self.steps.append({"connect": name, "port": entry.channel, "at": self.at(entry)})
         return self.names[key]
 
-    def flush(self) -> None:
+    def flush(self, *, trigger: bool = False) -> None:
+        """A new step: what comes next goes to a new expect per connection. ``trigger``: something was
+        sent or stimulated, so what the monitoring connections get next answers it."""
         self.pending.clear()
+        if trigger:
+            self.triggered.update(name for name in self.decoders if name.startswith("monitor"))
 
     def add(self, entry: TranscriptEntry) -> None:
         if entry.channel == "stimulus":
             if entry.direction == "tx":
-                self.flush()
+                self.flush(trigger=True)
                 text = entry.data.decode("latin-1").strip("\r\n\x00 ")
                 self.steps.append({"stimulus": text, "at": self.at(entry)})
             return
@@ -77,7 +87,7 @@ class _Builder:
                 self.flush()
                 self.steps.append({"connect": name, "port": entry.channel, "at": self.at(entry)})
         elif entry.direction == "tx":
-            self.flush()
+            self.flush(trigger=True)
             self.steps.append({"raw": entry.data.decode("latin-1"), "conn": name, "at": self.at(entry)})
             self.last_send[name] = entry.time
         elif entry.direction == "rx":
@@ -101,11 +111,22 @@ class _Builder:
 
     def received(self, name: str, entry: TranscriptEntry, data: bytes) -> None:
         message = parse_message(data).message
-        if message is None or name.startswith("monitor"):
+        if message is None:
             return
-        step = self.expect(name, entry)
         shown = data.decode("latin-1")
-        step["expect"]["messages"].append({"code": message.code, "received": shown})
+        if name.startswith("monitor"):
+            if name not in self.triggered or message.code in self.periodic_codes:
+                return
+            step = self.expect(name, entry)
+            messages = step["expect"]["messages"]
+            if not messages:
+                messages.append({"any_order": []})
+            group = messages[0]["any_order"]
+            if all(item["code"] != message.code for item in group):
+                group.append({"code": message.code, "received": shown})
+        else:
+            step = self.expect(name, entry)
+            step["expect"]["messages"].append({"code": message.code, "received": shown})
         waited = entry.time - self.last_send.get(name, entry.time)
         if waited > _DEFAULT_WITHIN_S * 0.8:
             step["expect"]["within"] = round(min(120.0, max(step["expect"].get("within", 0), waited * 2)), 1)
@@ -149,6 +170,19 @@ def _apply(steps: list[dict[str, Any]], deviation: Deviation) -> None:
             insert["expect"]["messages"].insert(0, {"code": code, "requirement": deviation.requirement})
 
 
+def _sends_motion(steps: Sequence[dict[str, Any]], motion_commands: Collection[str]) -> bool:
+    """Whether a step sends a command the motion guard would hold back (the guard's own reading)."""
+    guard = MotionGuard(motion_commands, allowed=False)
+    for step in steps:
+        raw = step.get("raw")
+        if isinstance(raw, str) and step.get("conn", "").startswith("control"):
+            try:
+                guard.check(raw.encode("latin-1"))
+            except MotionNotAllowed:
+                return True
+    return False
+
+
 def failing_case_transcript(
     case_id: str,
     title: str,
@@ -157,10 +191,17 @@ def failing_case_transcript(
     entries: Sequence[TranscriptEntry],
     deviations: Sequence[Deviation],
     reason: str = "",
+    *,
+    motion_commands: Collection[str] = frozenset(),
+    periodic_codes: Collection[int] = frozenset(),
 ) -> dict[str, Any]:
-    """The transcript document (see :func:`conformance.transcripts.dump_transcript`) of a failed case."""
+    """The transcript document (see :func:`conformance.transcripts.dump_transcript`) of a failed case.
+
+    ``motion_commands`` are the names the motion guard holds back (a transcript sending one needs
+    motion); ``periodic_codes`` the monitoring codes sent every cycle (never expected).
+    """
     start = entries[0].time if entries else 0.0
-    builder = _Builder(start)
+    builder = _Builder(start, periodic_codes)
     for entry in entries:
         builder.add(entry)
     steps = [
@@ -175,7 +216,8 @@ def failing_case_transcript(
         for s in steps
         if not ("expect" in s and not s["expect"].get("messages") and not s["expect"].get("closed"))
     ]
-    needs = ["stimulus"] if any("stimulus" in s for s in steps) else []
+    needs = ["motion"] if _sends_motion(steps, motion_commands) else []
+    needs += ["stimulus"] if any("stimulus" in s for s in steps) else []
     if not steps:
         steps = [{"connect": "control", "port": "control"}]
     safe = _SAFE_ID.sub("_", case_id)

@@ -10,23 +10,33 @@ from typing import Any
 
 import pytest
 import yaml
+from mutants.behaviour_mutants import SettingsKeptOnDeactivation
 from mutants.harness import emulator, specs
 from mutants.mutants import (
     EstopWithout2004,
+    NoErrorModeOnJointLimit,
     OutOfRangeGets1001,
     SecondControlAccepted,
     StatusMissingField,
     WrongJointVelReplyCode,
 )
+from mutants.safety_mutants import (
+    EnablingDeviceSilent,
+    RebootWithout3083,
+    UpgradeAcceptsConnections,
+    WatchdogKeepsConnection,
+)
 
 from conformance.emulator import Robot
-from conformance.engine import Outcome, Runner, RunOptions, TransportChannelFactory
+from conformance.engine import Outcome, Runner, RunOptions, TransportChannelFactory, motion_command_names
 from conformance.engine._options import Profile
 from conformance.reporting import ReportWriter
 from conformance.suite import collect_cases
+from conformance.transcript import TranscriptEntry
 from conformance.transcripts import Message, TranscriptError, build_transcript, match_items
 from conformance.transcripts._cases import default_transcripts_dir, transcript_cases
 from conformance.transcripts._main import lint_main
+from conformance.transcripts._record import failing_case_transcript
 
 FIXTURES = default_transcripts_dir()
 
@@ -54,6 +64,21 @@ class NoEstopStateOnConnect(Robot):
         return b"" if code == 3070 else super().format_message(code, body)
 
 
+class QueueRunsWhilePaused(Robot):
+    """Queued commands run on receipt although the motion is paused (§3.1.4: they wait in the FIFO
+    motion queue; §3.3.1: they run once ResumeMotion is received)."""
+
+    def can_run_queue(self) -> bool:
+        return self.activated and not self.error
+
+
+class MotionClearedOnControlOnly(Robot):
+    """[2044] goes to the control port only (§3.2.3, Table 3: an event of the monitoring port too)."""
+
+    def emit(self, c: int, body: str, *, control: bool = True, monitoring: bool = False) -> None:
+        super().emit(c, body, control=control, monitoring=monitoring and c != 2044)
+
+
 #: transcript id -> (emulator config that breaks its rule, the requirement the deviation must name)
 BROKEN: dict[str, tuple[dict[str, Any], str]] = {
     "TX-3.1.1-control-connection": (
@@ -71,6 +96,21 @@ BROKEN: dict[str, tuple[dict[str, Any], str]] = {
     "TX-3.3.7-voltage-fluctuation": ({"robot_class": dropping(3082)}, "SEQ-VOLTAGE-FLUCTUATION"),
     "TX-3.3.10-standstill-fault": ({"robot_class": dropping(3085)}, "SEQ-STANDSTILL-FAULT"),
     "TX-3.3.11-minor-error": ({"robot_class": dropping(3087)}, "SEQ-MINOR-ERROR"),
+    "TX-3.1.4-command-categories": ({"robot_class": QueueRunsWhilePaused}, "PROTO-QUEUED"),
+    "TX-3.1.5-default-values": ({"robot_class": SettingsKeptOnDeactivation}, "PROTO-DEFAULTS-DEACTIVATION"),
+    "TX-3.2.3-monitoring-port-messages": ({"robot_class": MotionClearedOnControlOnly}, "MON-EVENTS"),
+    "TX-3.3.4-enabling-device": ({"robot_class": EnablingDeviceSilent}, "SEQ-ENABLING-DEVICE"),
+    "TX-3.3.6-communication-drop": ({"robot_class": WatchdogKeepsConnection}, "SEQ-CONNECTION-WATCHDOG"),
+    "TX-3.3.8-robot-reboot": ({"robot_class": RebootWithout3083}, "SEQ-REBOOT"),
+    "TX-3.3.9-redundancy-fault": ({"robot_class": dropping(3084)}, "SEQ-REDUNDANCY-FAULT"),
+    # One per Table 1 error class (§3.2.1)
+    "TX-table1-command-text": ({"robot_class": dropping(1002)}, "PROTO-SYNTAX-ERROR"),
+    "TX-table1-arguments": ({"robot_class": OutOfRangeGets1001}, "PROTO-ARGUMENT-ERROR"),
+    "TX-table1-state-preconditions": ({"robot_class": dropping(1026)}, "CODE-1026"),
+    "TX-table1-motion-errors": ({"robot_class": NoErrorModeOnJointLimit}, "PROTO-ERROR-MODE-ENTER"),
+    "TX-table1-connection": ({"emulator_class": UpgradeAcceptsConnections}, "PROTO-CONTROL-UPGRADE-REFUSED"),
+    "TX-table1-requests-that-fail": ({"robot_class": dropping(1030)}, "CODE-1030"),
+    "TX-table1-robot-faults": ({"robot_class": dropping(1025)}, "CODE-1025"),
 }
 
 
@@ -132,9 +172,13 @@ def test_the_matcher_takes_any_order_groups_optional_messages_and_numeric_tolera
     assert match_items(items, [*good, Message(2007, "")], exact=True).extra == (3,)
 
 
+def test_every_fixed_transcript_is_shown_to_fail_against_a_broken_emulator() -> None:
+    assert {case.id for case in transcript_cases(specs())} == set(BROKEN)
+
+
 def test_every_fixed_transcript_passes_against_the_bundled_emulator() -> None:
     results = _run(transcript_cases(specs()))
-    assert len(results) >= len(BROKEN)
+    assert len(results) == len(BROKEN)
     assert {r.case_id: r.outcome for r in results} == {r.case_id: Outcome.PASSED for r in results}, [
         (r.case_id, r.reason, [d.message for d in r.deviations]) for r in results
     ]
@@ -163,3 +207,31 @@ def test_a_failed_cases_transcript_replays_to_the_same_deviation_and_passes_on_t
     assert {d.requirement for d in again.deviations} == {"CMD-GetJointVel"}
     (clean,) = _run(replay)
     assert clean.outcome is Outcome.PASSED, [d.message for d in clean.deviations]
+
+
+def test_a_failed_cases_transcript_expects_monitoring_events_once_and_needs_motion_when_it_moved() -> None:
+    def entry(t: float, channel: str, direction: str, data: bytes = b"", conn: int = 1) -> TranscriptEntry:
+        return TranscriptEntry(t, channel, direction, data, 10000 if channel == "control" else 10001, conn)
+
+    entries = [
+        entry(0.0, "control", "open"),
+        entry(0.1, "monitor", "open", connection=2),
+        entry(0.2, "monitor", "rx", b"[3000][Connected to MCS500 R1 v11.1.4]\0[2007][1,1,0,0,0,1,1]\0", 2),
+        entry(0.3, "control", "tx", b"MoveJoints(0,90,-50,0)\0"),
+        entry(0.4, "monitor", "rx", b"[2026][0,90,-50,0]\0[2007][1,1,0,0,0,0,0]\0[2007][1,1,0,0,0,1,1]\0", 2),
+        entry(0.5, "monitor", "rx", b"[3030][1]\0[2230][123]\0", 2),
+    ]
+    document = failing_case_transcript(
+        "CASE",
+        "title",
+        ["PROTO-QUEUED"],
+        "3.1.4",
+        entries,
+        [],
+        motion_commands=motion_command_names(specs().commands.values()),
+        periodic_codes=[code for code, spec in specs().codes.items() if spec.prd],
+    )
+    assert document["needs"] == ["motion"]
+    monitor = [s["expect"] for s in document["steps"] if s.get("expect", {}).get("conn") == "monitor"]
+    assert [[item["code"] for item in e["messages"][0]["any_order"]] for e in monitor] == [[2007, 3030]]
+    build_transcript(document, specs=specs())  # a valid transcript
