@@ -21,6 +21,7 @@ import argparse
 import os
 import platform
 import re
+import resource
 import shutil
 import socket
 import subprocess
@@ -88,9 +89,20 @@ def build_capture(path: Path, packets: int) -> int:
     return len(builder.packets)
 
 
+#: CPU seconds (user + system) of the children waited for so far: the machine may be shared, so the CPU
+#: time is printed beside the wall time (a loaded machine stretches the wall time, not the CPU time).
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+CPU: dict[str, float] = {}
+
+
 def timed(command: list[str]) -> tuple[float, subprocess.CompletedProcess[bytes]]:
-    started = time.perf_counter()
+    started, cpu = time.perf_counter(), _children_cpu()
     done = subprocess.run(command, capture_output=True, check=False)
+    CPU["last"] = _children_cpu() - cpu
     return time.perf_counter() - started, done
 
 
@@ -115,20 +127,29 @@ def main(argv: list[str] | None = None) -> int:
             str(workdir / "report"),
         ]
     )
-    print(f"analyze: {ours:.2f} s (exit {done.returncode})")
+    ours_cpu = CPU["last"]
+    print(f"analyze: {ours:.2f} s, CPU {ours_cpu:.2f} s (exit {done.returncode})")
     if done.returncode != 0:
         sys.stderr.write(done.stdout.decode()[-2000:] + done.stderr.decode()[-2000:])
     tshark = shutil.which("tshark")
     if tshark is None:
         print("tshark: not installed (apt-get install tshark) — no comparison")
         return 0 if done.returncode == 0 else 1
-    follow = 0.0
+    follow = follow_cpu = 0.0
     for stream in (0, 1):
         seconds, _ = timed([tshark, "-r", str(capture), "-q", "-z", f"follow,tcp,raw,{stream}"])
         follow += seconds
+        follow_cpu += CPU["last"]
     fields, _ = timed([tshark, "-r", str(capture), "-T", "fields", "-e", "tcp.stream", "-e", "tcp.payload"])
-    print(f"tshark follow,tcp,raw (2 streams): {follow:.2f} s   ratio analyze/tshark {ours / follow:.2f}")
-    print(f"tshark -T fields tcp.payload:      {fields:.2f} s   ratio analyze/tshark {ours / fields:.2f}")
+    fields_cpu = CPU["last"]
+    print(
+        f"tshark follow,tcp,raw (2 streams): {follow:.2f} s, CPU {follow_cpu:.2f} s   "
+        f"ratio analyze/tshark {ours / follow:.2f} (CPU {ours_cpu / follow_cpu:.2f})"
+    )
+    print(
+        f"tshark -T fields tcp.payload:      {fields:.2f} s, CPU {fields_cpu:.2f} s   "
+        f"ratio analyze/tshark {ours / fields:.2f} (CPU {ours_cpu / fields_cpu:.2f})"
+    )
     print(f"machine: {platform.machine()} {os.cpu_count()} CPU, Python {platform.python_version()}")
     return 0 if done.returncode == 0 else 1
 

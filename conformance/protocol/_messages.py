@@ -90,15 +90,41 @@ def _check_text(frame: bytes, issues: list[ProtocolIssue]) -> str:
     return frame.decode("ascii", errors="replace")
 
 
+def _parsed(message: RobotMessage) -> ParsedMessage:
+    """``ParsedMessage(message)`` without the frozen ``__init__``'s ``object.__setattr__`` calls."""
+    parsed = _new(ParsedMessage)
+    fields = parsed.__dict__
+    fields["message"] = message
+    fields["issues"] = ()
+    return parsed
+
+
+#: The frame parsed last and what it gave: several checks of one message each read its frame
+#: (``message_grammar``, ``no_blanks_on_monitoring_port``), so a pass that judges one message at a time
+#: parses each frame once. A pure function's memo; the key is an immutable copy of the frame.
+_last_parsed: tuple[bytes, ParsedMessage] | None = None
+
+
 def parse_message(frame: bytes) -> ParsedMessage:
     """Read one frame (without its NUL) as ``[dddd][body]``, reporting every departure from §3.2.
 
     The body runs to the *last* ``]`` of the frame, as the vendor client reads it, so that a JSON-ish
     payload with brackets stays intact; anything after that bracket is a trailing-bytes issue.
     """
+    global _last_parsed
+    last = _last_parsed
+    if last is not None and last[0] == frame:
+        return last[1]
+    key = frame if type(frame) is bytes else bytes(frame)
+    parsed = _parse_message(key)
+    _last_parsed = (key, parsed)
+    return parsed
+
+
+def _parse_message(frame: bytes) -> ParsedMessage:
     message = well_formed_message(frame)
     if message is not None:
-        return ParsedMessage(message)
+        return _parsed(message)
     issues: list[ProtocolIssue] = []
     text = _check_text(frame, issues)
     if not text.startswith("["):

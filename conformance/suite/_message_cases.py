@@ -8,21 +8,22 @@ Repeated findings of one kind (same check, requirement and code) are reported on
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
     Deviation,
     Finding,
     Note,
+    ObservedMessage,
     message_framing,
     message_grammar,
     no_blanks_on_monitoring_port,
-    observe_stream,
     payload_conforms,
+    port_name,
     sent_on_documented_port,
 )
-from conformance.protocol import parse_command
+from conformance.protocol import FrameDecoder, parse_command, parse_message
 from conformance.suite._cases import make_case
 from conformance.suite._driver import Driver, documented_reply_codes
 from conformance.transcript import TranscriptEntry
@@ -72,6 +73,21 @@ def _control_port_monitoring_windows(entries: list[TranscriptEntry]) -> list[tup
     if opened is not None:
         windows.append((opened, float("inf")))
     return windows
+
+
+def _observed_one_at_a_time(chunks: list[tuple[float, bytes]], channel: str) -> Iterator[ObservedMessage]:
+    """:func:`observe_stream`'s messages, each yielded as soon as its frame is parsed.
+
+    The checks of a message each read its frame again; judged before the next frame is parsed, they
+    get :func:`parse_message`'s memo of the frame parsed last: every message is parsed once.
+    """
+    decoder = FrameDecoder()
+    port = port_name(channel)
+    for time, data in chunks:
+        for event in decoder.feed(data):
+            frame = getattr(event, "data", b"")
+            parsed = parse_message(frame)
+            yield ObservedMessage(parsed.message, frame, parsed.issues, time, port)
 
 
 def _monitoring_on(windows: list[tuple[float, float]], at: float) -> bool:
@@ -125,7 +141,11 @@ def judge_transcript(driver: Driver, entries: Iterable[TranscriptEntry]) -> set[
         stream = b"".join(data for _time, data in received)
         summary.add("message_framing", None, message_framing(stream, channel))
         switches = _control_port_monitoring_windows(items) if channel == "control" else []
-        for observed in observe_stream(received, channel):
+        # Whether a code is on a documented port depends on the code, the port and the copy window
+        # only: the findings of the first message of each such kind are the ones reported (the summary
+        # keeps the first and counts the rest), so the check runs once per kind.
+        on_port: dict[tuple[int, bool], list[Finding]] = {}
+        for observed in _observed_one_at_a_time(received, channel):
             code = observed.message.code if observed.message is not None else None
             summary.add("message_grammar", code, message_grammar(observed))
             if observed.message is None or code is None:
@@ -134,12 +154,12 @@ def judge_transcript(driver: Driver, entries: Iterable[TranscriptEntry]) -> set[
             summary.add(
                 "no_blanks_on_monitoring_port", code, no_blanks_on_monitoring_port(observed, specs.codes)
             )
-            copy = _monitoring_on(switches, observed.time)
-            summary.add(
-                "sent_on_documented_port",
-                code,
-                sent_on_documented_port(observed, specs.codes, copy, (), replies),
-            )
+            copy = bool(switches) and _monitoring_on(switches, observed.time)
+            port_findings = on_port.get((code, copy))
+            if port_findings is None:
+                port_findings = sent_on_documented_port(observed, specs.codes, copy, (), replies)
+                on_port[(code, copy)] = port_findings
+            summary.add("sent_on_documented_port", code, port_findings)
             spec = specs.codes.get(code)
             if spec is not None:
                 summary.add("payload_conforms", code, payload_conforms(observed.message, spec))
