@@ -16,7 +16,7 @@ from typing import Generic, TypeVar
 from conformance.protocol._commands import Command, ParsedCommand, encode_command, parse_command
 from conformance.protocol._framing import NUL, Frame, FrameDecoder, FrameTooLong
 from conformance.protocol._issues import IssueRule, ProtocolIssue
-from conformance.protocol._messages import RobotMessage, encode_message, parse_message, well_formed_message
+from conformance.protocol._messages import _WELL_FORMED, RobotMessage, encode_message, parse_message
 
 
 class _Sentinel(enum.Enum):
@@ -114,6 +114,12 @@ class _StreamConnection(Generic[_Event]):
     def next_event(self) -> _Event | EndOfStream | _Sentinel:
         return self._events.popleft() if self._events else NEED_DATA
 
+    def events(self) -> list[_Event | EndOfStream]:
+        """Every pending event at once, in order (``next_event`` until NEED_DATA, in one call)."""
+        pending = list(self._events)
+        self._events.clear()
+        return pending
+
     def _frame(self, frame: Frame) -> _Event:
         raise NotImplementedError
 
@@ -143,9 +149,25 @@ class ClientConnection(_StreamConnection[MessageReceived | MalformedMessage]):
             super().receive_data(data)
             return
         append = self._events.append
+        match = _WELL_FORMED
+        new = _new
         for raw in frames:
-            message = well_formed_message(raw)
-            append(self._frame(Frame(raw, NUL)) if message is None else _message_received(message, raw))
+            found = match(raw)
+            if found is None:
+                append(self._frame(Frame(raw, NUL)))
+                continue
+            # well_formed_message and MessageReceived(message, raw) inlined: this loop runs once per
+            # message of a monitoring stream (the frozen classes' __init__ is skipped, see _new).
+            message = new(RobotMessage)
+            fields = message.__dict__
+            fields["code"] = int(found[1])
+            fields["body"] = found[2].decode("ascii")
+            event = new(MessageReceived)
+            fields = event.__dict__
+            fields["message"] = message
+            fields["raw"] = raw
+            fields["issues"] = ()
+            append(event)
 
     def _frame(self, frame: Frame) -> MessageReceived | MalformedMessage:
         parsed = parse_message(frame.data)

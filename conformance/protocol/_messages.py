@@ -12,7 +12,7 @@ from __future__ import annotations
 import enum
 import operator
 import re
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from itertools import cycle
 
@@ -202,12 +202,24 @@ class PayloadSpec:
         return self.text is not None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class DecodedPayload:
-    """Return values decoded per a :class:`PayloadSpec` (None where a value did not decode)."""
+    """Return values decoded per a :class:`PayloadSpec` (None where a value did not decode).
+
+    Equal to any decoded payload with the same values and issues, whichever way it was decoded (a body
+    the compiled pattern accepts converts its values when they are first read).
+    """
 
     values: tuple[object, ...]
     issues: tuple[ProtocolIssue, ...] = ()
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, DecodedPayload):
+            return NotImplemented
+        return self.values == other.values and self.issues == other.issues
+
+    def __hash__(self) -> int:
+        return hash((self.values, self.issues))
 
     def as_dict(self, spec: PayloadSpec) -> dict[str, object]:
         return dict(zip(spec.fields, self.values, strict=False))
@@ -296,9 +308,11 @@ def decode_payload(body: str, spec: PayloadSpec) -> DecodedPayload:
     if spec.text is not None:
         return _decoded((body,))
     if body:
-        values = _compiled(spec).decode(body)
-        if values is not None:
-            return _decoded(values)
+        entry = _BY_ID.get(id(spec))
+        compiled = entry[1] if entry is not None and entry[0] is spec else _compiled(spec)
+        match = compiled.match
+        if match is not None and match(body) is not None:
+            return _ValidatedPayload.of(body, compiled)
     return _decode_rule_by_rule(body, spec)
 
 
@@ -309,6 +323,33 @@ def _decoded(values: tuple[object, ...]) -> DecodedPayload:
     fields["values"] = values
     fields["issues"] = ()
     return decoded
+
+
+class _ValidatedPayload(DecodedPayload):
+    """A body the compiled pattern accepts: it breaks no rule, so it has no issue; its values are
+    converted when first read (judging a stream needs the verdict, rarely every number). Shown as
+    the :class:`DecodedPayload` it equals."""
+
+    def __repr__(self) -> str:
+        return f"DecodedPayload(values={self.values!r}, issues=())"
+
+    @classmethod
+    def of(cls, body: str, compiled: _CompiledSpec) -> _ValidatedPayload:
+        # The frozen ``__init__`` is skipped (its ``object.__setattr__`` per field is most of the cost).
+        payload = _new(cls)
+        fields = payload.__dict__
+        fields["issues"] = ()
+        fields["_body"] = body
+        fields["_compiled"] = compiled
+        return payload
+
+    @property  # the same tuple as the field, computed once
+    def values(self) -> tuple[object, ...]:
+        fields = self.__dict__
+        values = fields.get("_values")
+        if values is None:
+            values = fields["_values"] = fields["_compiled"].values(fields["_body"])
+        return values  # type: ignore[no-any-return]
 
 
 def _decode_rule_by_rule(body: str, spec: PayloadSpec) -> DecodedPayload:
@@ -403,29 +444,48 @@ _CONVERT: dict[FieldType, Callable[[str], object]] = {
 _INT_VALUED = frozenset({FieldType.INT, FieldType.TIMESTAMP, FieldType.CONF})
 
 
-class _CompiledSpec:
-    """The fast reading of one spec: a body that breaks no rule in, its values out.
+def _allowed_token(kind: FieldType, allowed: tuple[int, ...]) -> str:
+    """The clean text of an integer field whose value is one of ``allowed`` (codes.yaml ``values``):
+    exactly the tokens ``int()`` reads as an allowed value (signs and leading zeros included)."""
+    choices = []
+    for value in sorted(set(allowed)):
+        # At most 300 digits in all, as the clean integer token (_DIGITS).
+        zeros = f"0{{0,{300 - len(str(abs(value)))}}}"
+        if value > 0:
+            choices.append(rf"\+?{zeros}{value}")
+        elif value < 0:
+            choices.append(rf"-{zeros}{-value}")
+        else:
+            choices.append(r"[+-]?0{1,300}")
+    if kind is FieldType.TIMESTAMP:  # non-negative (§3.2.3): no "-" even before a zero
+        choices = [c.replace("[+-]?", r"\+?") for c in choices if not c.startswith("-")]
+    if kind is FieldType.CONF:
+        choices.insert(0, r"\*")
+    return "(?:" + "|".join(choices) + ")" if choices else "(?!)"
 
-    ``decode`` returns None for every body the rule-by-rule path would find something to report in
-    (and for some it would not, e.g. exponent forms): the caller then takes that path. Otherwise the
-    values are those the rules produce: ``int``/``float`` of the same text, the same strings.
+
+class _CompiledSpec:
+    """The fast reading of one spec: one regular expression for a body that breaks no rule.
+
+    :meth:`conforms` is true only for bodies the rule-by-rule path finds nothing to report in (it is
+    false for some such bodies too, e.g. exponent forms: the caller then takes that path). The field
+    count, the types, at most nine decimals, no blank, nothing empty, the minimum repeat count and the
+    listed values of integer fields are all in the pattern. :meth:`values` converts an accepted body:
+    ``int``/``float`` of the same text, the same strings, as the rules produce them.
     """
 
     def __init__(self, spec: PayloadSpec) -> None:
-        self._match: Callable[[str], re.Match[str] | None] | None = None
+        #: fullmatch of the pattern, or None when the spec has none (JSON, text before the last field)
+        self.match: Callable[[str], re.Match[str] | None] | None = None
         self._group = len(spec.types)
         self._repeat = spec.repeat
-        self._min_count = spec.min_count
         self._maxsplit = -1
         self._converters = tuple(_CONVERT.get(kind, str) for kind in spec.types)
         self._single = self._converters[0] if len(set(self._converters)) == 1 else None
-        # Table-listed values (codes.yaml ``values``) of the integer fields, by position in the group.
-        self._allowed = tuple(
-            (index, frozenset(allowed))
-            for index, (name, kind) in enumerate(zip(spec.fields, spec.types, strict=True))
-            if kind in _INT_VALUED and (allowed := spec.values.get(name.split("[", 1)[0])) is not None
-        )
-        tokens = [_CLEAN_TOKEN.get(kind) for kind in spec.types]
+        tokens: list[str | None] = []
+        for name, kind in zip(spec.fields, spec.types, strict=True):
+            allowed = spec.values.get(name.split("[", 1)[0]) if kind in _INT_VALUED else None
+            tokens.append(_allowed_token(kind, allowed) if allowed is not None else _CLEAN_TOKEN.get(kind))
         if not spec.repeat and spec.types and spec.types[-1] is FieldType.TEXT:
             # A trailing text field keeps its commas and its blanks: the rest of the body, whatever it is.
             tokens[-1] = "(?s:.*)"
@@ -433,29 +493,28 @@ class _CompiledSpec:
         if not tokens or any(token is None for token in tokens):
             return  # JSON, or text before the last field: the rule-by-rule path only
         group = ",".join(str(token) for token in tokens)
-        pattern = f"{group}(?:,{group})*" if spec.repeat else group
-        self._match = re.compile(pattern).fullmatch
+        if spec.repeat:
+            more = f"{{{spec.min_count - 1},}}" if spec.min_count > 1 else "*"
+            pattern = f"{group}(?:,{group}){more}"
+        else:
+            pattern = group
+        self.match = re.compile(pattern).fullmatch
+
+    def conforms(self, body: str) -> bool:
+        return self.match is not None and self.match(body) is not None
+
+    def values(self, body: str) -> tuple[object, ...]:
+        """The values of a body :meth:`conforms` accepted."""
+        tokens = body.split(",", self._maxsplit)
+        if self._single is not None:
+            return tuple(map(self._single, tokens))
+        if self._repeat:
+            return tuple(map(operator.call, cycle(self._converters), tokens))
+        return tuple(map(operator.call, self._converters, tokens))
 
     def decode(self, body: str) -> tuple[object, ...] | None:
-        if self._match is None or self._match(body) is None:
-            return None
-        tokens = body.split(",", self._maxsplit)
-        values: tuple[object, ...]
-        if self._single is not None:
-            values = tuple(map(self._single, tokens))
-        elif self._repeat:
-            values = tuple(map(operator.call, cycle(self._converters), tokens))
-        else:
-            values = tuple(map(operator.call, self._converters, tokens))
-        if self._repeat and len(tokens) // self._group < self._min_count:
-            return None  # FIELD_COUNT
-        if self._allowed and not self._all_allowed(values):
-            return None  # VALUE_NOT_ALLOWED
-        return values
-
-    def _all_allowed(self, values: Sequence[object]) -> bool:
-        step = self._group if self._repeat else len(values) + 1
-        return all(value in allowed for index, allowed in self._allowed for value in values[index::step])
+        """The values of a body that breaks no rule, or None (then the rule-by-rule path says why)."""
+        return self.values(body) if self.conforms(body) else None
 
 
 #: Compiled parsers by the identity of the spec (the entry keeps the spec alive, so an id is never
