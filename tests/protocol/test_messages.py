@@ -99,6 +99,32 @@ def test_integer_fields_refuse_decimals_and_enumerated_values_are_checked() -> N
     assert decode_payload("2", spec).values == (2,)
 
 
+@pytest.mark.parametrize(
+    ("body", "value", "allowed"),
+    [
+        ("+01", 1, True),
+        ("-0", 0, True),
+        ("002", 2, True),
+        ("-1", -1, False),
+        ("-02", -2, False),
+        ("+3", 3, False),
+    ],
+)
+def test_an_enumerated_value_is_judged_by_its_integer_whatever_its_sign_and_leading_zeros(
+    body: str, value: int, allowed: bool
+) -> None:
+    spec = PayloadSpec(("state",), (FieldType.INT,), values={"state": (0, 1, 2)})
+    decoded = decode_payload(body, spec)
+    assert decoded.values == (value,)
+    assert rules(decoded.issues) == (set() if allowed else {IssueRule.VALUE_NOT_ALLOWED})
+
+
+def test_a_repeated_group_below_its_minimum_count_is_a_field_count_issue() -> None:
+    spec = PayloadSpec(("code",), (FieldType.INT,), repeat=True, min_count=2)
+    assert rules(decode_payload("2200", spec).issues) == {IssueRule.FIELD_COUNT}
+    assert decode_payload("2200,2201", spec).values == (2200, 2201)
+
+
 def test_repeated_fields_accept_any_multiple_including_none() -> None:
     spec = PayloadSpec(("code",), (FieldType.INT,), repeat=True)
     assert decode_payload("", spec).values == ()
@@ -149,6 +175,14 @@ def drain(connection: ClientConnection) -> list[ClientEvent]:
 
 
 STREAM = b"[3000][Connected to MCS500 R1 v11.1.4]\x00[2007][1,1,0,0,0,1,0]\x00junk\x00[2230][58675156984]\x00"
+
+
+def test_events_hands_out_every_pending_event_in_the_order_next_event_would() -> None:
+    one, other = ClientConnection(), ClientConnection()
+    for connection in (one, other):
+        connection.receive_data(STREAM)
+    assert one.events() == drain(other)
+    assert one.events() == [] and one.next_event() is NEED_DATA
 
 
 @pytest.mark.parametrize("step", [len(STREAM), 1, 5])
