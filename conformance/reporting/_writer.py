@@ -80,8 +80,13 @@ class ReportWriter:
                 continue
             self._transcripts_written.add(result.case_id)
             if not motion_commands and run.specs is not None:
-                motion_commands = motion_command_names(run.specs.commands.values())
-                periodic_codes = frozenset(code for code, spec in run.specs.codes.items() if spec.prd)
+                # A run's specs may be a partial stand-in (tests): what it lacks is not guarded.
+                commands = getattr(run.specs, "commands", {})
+                codes = getattr(run.specs, "codes", {})
+                motion_commands = motion_command_names(
+                    c for c in commands.values() if hasattr(c, "category") and hasattr(c, "execution")
+                )
+                periodic_codes = frozenset(code for code, spec in codes.items() if getattr(spec, "prd", None))
             first, end = result.transcript_span
             document = failing_case_transcript(
                 result.case_id,

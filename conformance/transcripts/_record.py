@@ -141,7 +141,7 @@ def _apply(steps: list[dict[str, Any]], deviation: Deviation) -> None:
     replaced = False
     for step in steps:
         for message in step.get("expect", {}).get("messages", []):
-            if message["code"] in wrong:
+            if message.get("code") in wrong:  # a monitoring step's any_order group has no code
                 message["received"] = f"{message.get('received', '')} (deviation: {deviation.message})"
                 message["code"] = expected[0]
                 message["requirement"] = deviation.requirement
@@ -164,7 +164,7 @@ def _apply(steps: list[dict[str, Any]], deviation: Deviation) -> None:
         insert = follower
     else:
         steps.insert(target + 1, insert)
-    present = {m["code"] for m in insert["expect"]["messages"]}
+    present = {m.get("code") for m in insert["expect"]["messages"]}
     for code in expected:
         if code not in present:
             insert["expect"]["messages"].insert(0, {"code": code, "requirement": deviation.requirement})

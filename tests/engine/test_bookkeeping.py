@@ -187,7 +187,8 @@ def test_a_deviation_repeated_on_every_message_of_a_kind_is_reported_once_with_i
     with proxied_emulator([DropField(2026, 3, port="monitor")]) as endpoint:
         code, report, _ = run_against(endpoint, "MON-DEFAULT-PERIODIC", tmp_path / "d")
     assert code == 1
-    (case,) = report["cases"]
+    # The selection also takes the fixed transcripts that name the requirement (TX-3.2.3-…).
+    (case,) = [c for c in report["cases"] if c["id"] == "MON-DEFAULT-PERIODIC"]
     on_2026 = [d for d in case["deviations"] if d["requirement"] == "CODE-2026"]
     assert len(on_2026) == 1, case["deviations"]
     (finding,) = on_2026

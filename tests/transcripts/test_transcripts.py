@@ -27,6 +27,7 @@ from mutants.safety_mutants import (
     WatchdogKeepsConnection,
 )
 
+from conformance.checks import Deviation
 from conformance.emulator import Robot
 from conformance.engine import Outcome, Runner, RunOptions, TransportChannelFactory, motion_command_names
 from conformance.engine._options import Profile
@@ -215,7 +216,7 @@ def test_a_failed_cases_transcript_expects_monitoring_events_once_and_needs_moti
 
     entries = [
         entry(0.0, "control", "open"),
-        entry(0.1, "monitor", "open", connection=2),
+        entry(0.1, "monitor", "open", conn=2),
         entry(0.2, "monitor", "rx", b"[3000][Connected to MCS500 R1 v11.1.4]\0[2007][1,1,0,0,0,1,1]\0", 2),
         entry(0.3, "control", "tx", b"MoveJoints(0,90,-50,0)\0"),
         entry(0.4, "monitor", "rx", b"[2026][0,90,-50,0]\0[2007][1,1,0,0,0,0,0]\0[2007][1,1,0,0,0,1,1]\0", 2),
@@ -231,6 +232,16 @@ def test_a_failed_cases_transcript_expects_monitoring_events_once_and_needs_moti
         motion_commands=motion_command_names(specs().commands.values()),
         periodic_codes=[code for code, spec in specs().codes.items() if spec.prd],
     )
+    again = failing_case_transcript(
+        "CASE",
+        "title",
+        ["PROTO-QUEUED"],
+        "3.1.4",
+        entries,
+        [Deviation("PROTO-QUEUED", "3.1.4", "[3012]", "nothing", "no end of block")],
+        periodic_codes=[code for code, spec in specs().codes.items() if spec.prd],
+    )
+    assert any(m.get("code") == 3012 for s in again["steps"] for m in s.get("expect", {}).get("messages", []))
     assert document["needs"] == ["motion"]
     monitor = [s["expect"] for s in document["steps"] if s.get("expect", {}).get("conn") == "monitor"]
     assert [[item["code"] for item in e["messages"][0]["any_order"]] for e in monitor] == [[2007, 3030]]
