@@ -24,7 +24,6 @@ from mutants.safety_mutants import (
     EnablingDeviceSilent,
     RebootWithout3083,
     UpgradeAcceptsConnections,
-    WatchdogKeepsConnection,
 )
 
 from conformance.checks import Deviation
@@ -80,6 +79,16 @@ class MotionClearedOnControlOnly(Robot):
         super().emit(c, body, control=control, monitoring=monitoring and c != 2044)
 
 
+class WatchdogNeverCloses(Robot):
+    """The connection watchdog expires with [3086][1] but the control connection stays open (§3.3.6:
+    'the robot will drop the TCP connection'); never closed, so no wait decides the verdict."""
+
+    def watchdog_expired(self) -> None:
+        self._watchdog = None
+        self.watchdog_timeout = 0.0
+        self.connection_dropped_stop()
+
+
 #: transcript id -> (emulator config that breaks its rule, the requirement the deviation must name)
 BROKEN: dict[str, tuple[dict[str, Any], str]] = {
     "TX-3.1.1-control-connection": (
@@ -101,7 +110,7 @@ BROKEN: dict[str, tuple[dict[str, Any], str]] = {
     "TX-3.1.5-default-values": ({"robot_class": SettingsKeptOnDeactivation}, "PROTO-DEFAULTS-DEACTIVATION"),
     "TX-3.2.3-monitoring-port-messages": ({"robot_class": MotionClearedOnControlOnly}, "MON-EVENTS"),
     "TX-3.3.4-enabling-device": ({"robot_class": EnablingDeviceSilent}, "SEQ-ENABLING-DEVICE"),
-    "TX-3.3.6-communication-drop": ({"robot_class": WatchdogKeepsConnection}, "SEQ-CONNECTION-WATCHDOG"),
+    "TX-3.3.6-communication-drop": ({"robot_class": WatchdogNeverCloses}, "SEQ-CONNECTION-WATCHDOG"),
     "TX-3.3.8-robot-reboot": ({"robot_class": RebootWithout3083}, "SEQ-REBOOT"),
     "TX-3.3.9-redundancy-fault": ({"robot_class": dropping(3084)}, "SEQ-REDUNDANCY-FAULT"),
     # One per Table 1 error class (§3.2.1)
