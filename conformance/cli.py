@@ -138,6 +138,28 @@ def build_parser() -> argparse.ArgumentParser:
     )
     analyze.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
 
+    # report --html, diff, baseline update: implemented in conformance.reporting._commands (issue 13).
+    report = sub.add_parser("report", help="rebuild report.html from a report.json")
+    report.add_argument("report", type=Path, metavar="REPORT_JSON", help="a report.json or its directory")
+    report.add_argument("--html", type=Path, default=None, metavar="OUT", help="default: beside REPORT_JSON")
+    diff = sub.add_parser("diff", help="compare two report.json: regressions exit 1")
+    diff.add_argument("old", type=Path, metavar="OLD_REPORT")
+    diff.add_argument("new", type=Path, metavar="NEW_REPORT")
+    diff.add_argument("--json", action="store_true", help="print the comparison as JSON")
+    baseline = sub.add_parser("baseline", help="write a baseline of known deviations from a report")
+    baseline_sub = baseline.add_subparsers(dest="baseline_command", parser_class=_Parser)
+    update = baseline_sub.add_parser("update", help="a baseline from REPORT, keeping the reasons of --from")
+    update.add_argument("report", type=Path, metavar="REPORT")
+    update.add_argument("--from", dest="from_baseline", type=Path, default=None, metavar="OLD_BASELINE")
+    update.add_argument(
+        "--output", type=Path, default=None, metavar="FILE", help="default: OLD_BASELINE, else stdout"
+    )
+    update.add_argument("--reason", default=None, metavar="TEXT", help="the reason of entries new in REPORT")
+    for command in (run, replay):
+        command.add_argument(
+            "--allow-stale", action="store_true", help="a stale baseline entry does not fail"
+        )
+
     spec = sub.add_parser("spec", help="lint the YAML specs or print their coverage")
     spec_sub = spec.add_subparsers(dest="spec_command", parser_class=_Parser)
     for name, text in (("lint", "validate specs/ (schemas and cross-checks)"), ("coverage", "counts")):
@@ -180,6 +202,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             from conformance.capture import analyze_main
 
             return analyze_main(args)
+        if args.command in ("report", "diff", "baseline"):  # issue 13: conformance.reporting._commands
+            from conformance.reporting._commands import report_command_main
+
+            return report_command_main(args)
     except KeyboardInterrupt:
         sys.stderr.write("meca-conformance: interrupted\n")
         return EXIT_USAGE

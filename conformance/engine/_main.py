@@ -323,6 +323,7 @@ def _live_run(
         record = runner.new_record(cases)
         record.select = getattr(args, "select", None)
         record.baseline = str(args.baseline) if getattr(args, "baseline", None) is not None else None
+        record.allow_stale = bool(getattr(args, "allow_stale", False))  # issue 13: stale baseline entries
         try:
             with _sigterm_interrupts():
                 unreachable = runner.connect()

@@ -21,7 +21,7 @@ from datetime import UTC, datetime
 from typing import TYPE_CHECKING, Any, Protocol
 
 from conformance.checks._findings import Deviation, merge_findings
-from conformance.engine._baseline import Baseline
+from conformance.engine._baseline import Baseline, BaselineEntry
 from conformance.engine._case import (
     VERDICT_OUTCOMES,
     Case,
@@ -84,6 +84,9 @@ class RunRecord:
     interrupted_by: str | None = None  # "SIGINT" (Ctrl-C) or "SIGTERM"
     select: str | None = None
     baseline: str | None = None
+    #: The baseline's entries (stale ones fail the run unless ``allow_stale``: see _baseline).
+    known_deviations: Baseline = field(default_factory=Baseline)
+    allow_stale: bool = False
 
     @property
     def duration_s(self) -> float:
@@ -113,13 +116,20 @@ class RunRecord:
                 exercised |= result.exercised
         return exercised
 
+    def stale_baseline(self) -> list[BaselineEntry]:
+        """Baseline entries this run judged that no longer deviate."""
+        return self.known_deviations.stale(self.results, self.target.firmware)
+
     def exit_code(self) -> int:
-        """0 = no unexpected deviation, 1 = unexpected deviations, 2 = the run or a case failed."""
+        """0 = no unexpected deviation, 1 = unexpected deviations (or a stale baseline entry, unless
+        allowed), 2 = the run or a case failed."""
         counts = self.counts()
         if counts[Outcome.DEVIATION]:
             return EXIT_DEVIATIONS
         if self.error is not None or counts[Outcome.ERROR] or self.interrupted:
             return EXIT_ERROR
+        if not self.allow_stale and self.stale_baseline():
+            return EXIT_DEVIATIONS
         return EXIT_OK
 
 
@@ -431,7 +441,9 @@ class Runner:
 
     def _verdict(self, case: Case, started: float, mark: int, context: CaseContext) -> CaseResult:
         deviations = tuple(context.deviations)
-        expected = tuple(self.baseline.expects(case.id, d.requirement) for d in deviations)
+        expected = tuple(
+            self.baseline.expects(case.id, d.requirement, self.target.firmware) for d in deviations
+        )
         if deviations and not all(expected):
             outcome = Outcome.DEVIATION
         elif deviations:
@@ -458,7 +470,9 @@ class Runner:
     ) -> CaseResult:
         found = merge_findings(tuple(context.deviations) if deviations is None else deviations)
         if expected is not None and len(expected) != len(found):
-            expected = tuple(self.baseline.expects(case.id, d.requirement) for d in found)
+            expected = tuple(
+                self.baseline.expects(case.id, d.requirement, self.target.firmware) for d in found
+            )
         return CaseResult(
             case_id=case.id,
             title=case.title,
@@ -488,6 +502,7 @@ class Runner:
             options=self.options,
             recorder=self.recorder,
             cases=list(cases),
+            known_deviations=self.baseline,
         )
 
     def run(self, cases: Sequence[Case], record: RunRecord | None = None) -> RunRecord:

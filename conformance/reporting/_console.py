@@ -105,12 +105,19 @@ def summary_text(record: RunRecord, report_dir: Path | None = None) -> str:
             lines.append(f"  {result.case_id}: {result.reason}"[:_WIDTH])
         if len(errors) > 20:
             lines.append(f"  … and {len(errors) - 20} more (see report.json)")
+    stale = record.stale_baseline()
+    if stale:
+        allowed = "allowed by --allow-stale" if record.allow_stale else "the run fails on them: exit 1"
+        lines.append("")
+        lines.append(f"stale baseline entries ({len(stale)}; they no longer deviate, {allowed}):")
+        for entry in stale:
+            lines.append(f"  {entry.case} / {entry.requirement}: {entry.reason}"[:_WIDTH])
     if record.error:
         lines.append("")
         lines.append(f"run error: {record.error}")
     if report_dir is not None:
         lines.append("")
-        lines.append(f"report: {report_dir}/report.json, junit.xml, capture.pcap")
+        lines.append(f"report: {report_dir}/report.json, report.html, junit.xml, capture.pcap")
     return printable("\n".join(lines)) + "\n"
 
 

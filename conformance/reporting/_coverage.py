@@ -119,6 +119,21 @@ def _not_applicable(specs: object) -> set[str]:
     return other_model
 
 
+def _by_group(specs: object, attribute: str, seen: set[Any], key: str) -> dict[str, dict[str, int]]:
+    """Totals and what was seen per group: commands per ``category`` (motion, control, …), codes per
+    manual table (``tables``: a code listed in two tables counts in both)."""
+    groups: dict[str, dict[str, int]] = {}
+    if not isinstance(specs, Mapping):
+        return groups
+    for name, spec in specs.items():
+        value = getattr(spec, attribute, None)
+        for group in (value,) if isinstance(value, str) else tuple(value or ()):
+            tally = groups.setdefault(str(group), {"total": 0, key: 0})
+            tally["total"] += 1
+            tally[key] += name in seen
+    return dict(sorted(groups.items()))
+
+
 def coverage(record: RunRecord, tally: WireTally | None = None) -> dict[str, dict[str, Any]]:
     """The ``coverage`` object of report.json (``tally`` carries what earlier calls already read)."""
     specs = record.specs
@@ -151,12 +166,18 @@ def coverage(record: RunRecord, tally: WireTally | None = None) -> dict[str, dic
             "not_applicable_ids": sorted(not_applicable),
             "unknown_ids": sorted(exercised - requirement_ids) if requirement_ids else [],
         },
-        "commands": {"total": len(command_names), "exercised": len(sent), "exercised_names": sorted(sent)},
+        "commands": {
+            "total": len(command_names),
+            "exercised": len(sent),
+            "exercised_names": sorted(sent),
+            "by_category": _by_group(getattr(specs, "commands", None), "category", sent, "exercised"),
+        },
         "codes": {
             "total": len(code_numbers),
             "observed": len(known_codes),
             "observed_codes": sorted(codes),
             "undocumented_codes": sorted(codes - set(code_numbers)) if code_numbers else [],
+            "by_table": _by_group(getattr(specs, "codes", None), "tables", known_codes, "observed"),
         },
         "sequences": {
             "total": len(sequence_ids),

@@ -13,9 +13,12 @@ from typing import Any
 from conformance import __version__
 from conformance.engine import CaseResult, Outcome, RunRecord
 from conformance.reporting._coverage import WireTally, coverage
+from conformance.reporting._evidence import CaseEvidence, MonitoringTally
+from conformance.reporting._html import render_html
 from conformance.transcripts._record import transcript_file_name
 
 REPORT_SCHEMA_ID = "meca-conformance/report/1"
+REPORT_HTML = "report.html"
 
 #: summary key for each outcome (interfaces.md names the first six; informational is an extension).
 SUMMARY_KEYS: dict[Outcome, str] = {
@@ -37,8 +40,16 @@ def report_schema() -> dict[str, Any]:
     return schema
 
 
-def _case_entry(result: CaseResult) -> dict[str, Any]:
-    return {
+class Evidence:
+    """What report.json keeps of the transcript for report.html, read once (see ``_evidence``)."""
+
+    def __init__(self) -> None:
+        self.monitoring = MonitoringTally()
+        self.cases = CaseEvidence()
+
+
+def _case_entry(result: CaseResult, evidence: dict[str, Any]) -> dict[str, Any]:
+    return evidence | {
         "id": result.case_id,
         "title": result.title,
         "requirements": list(result.requirements),
@@ -80,13 +91,31 @@ def _case_entry(result: CaseResult) -> dict[str, Any]:
     }
 
 
+def _baseline_entry(record: RunRecord) -> dict[str, Any] | None:
+    """The baseline the run used (``suite.baseline`` is its path), with the entries found stale."""
+    if record.baseline is None:
+        return None
+    accepted = sum(sum(r.expected) for r in record.results)
+    return {
+        "path": record.baseline,
+        "entries": len(record.known_deviations.entries),
+        "accepted_findings": accepted,
+        "stale": [entry.as_json() for entry in record.stale_baseline()],
+        "allow_stale": record.allow_stale,
+    }
+
+
 def _spec_version(specs: object) -> str | None:
     version = getattr(specs, "version", None)
     return None if version is None else str(version)
 
 
-def build_report(record: RunRecord, tally: WireTally | None = None) -> dict[str, Any]:
+def build_report(
+    record: RunRecord, tally: WireTally | None = None, evidence: Evidence | None = None
+) -> dict[str, Any]:
     """The report.json document of ``record`` (complete or not: a run that died still has one)."""
+    evidence = evidence if evidence is not None else Evidence()
+    evidence.monitoring.update(record.recorder.entries)
     counts = record.counts()
     summary: dict[str, int] = {"cases": len(record.results)}
     summary.update({SUMMARY_KEYS[outcome]: counts[outcome] for outcome in Outcome})
@@ -125,17 +154,29 @@ def build_report(record: RunRecord, tally: WireTally | None = None) -> dict[str,
             "warnings": list(target.warnings),
         },
         "summary": summary,
-        "cases": [_case_entry(result) for result in record.results],
+        "cases": [_case_entry(result, evidence.cases.of(record, result)) for result in record.results],
         "coverage": coverage(record, tally),
+        "monitoring": evidence.monitoring.summary(record.started_at.timestamp()),
+        "baseline": _baseline_entry(record),
         "error": record.error,
     }
 
 
-def write_report_json(record: RunRecord, path: Path, tally: WireTally | None = None) -> dict[str, Any]:
-    """Write report.json atomically (a reader never sees half a file); return the document."""
-    document = build_report(record, tally)
+def write_report_json(
+    record: RunRecord, path: Path, tally: WireTally | None = None, evidence: Evidence | None = None
+) -> dict[str, Any]:
+    """Write report.json atomically (a reader never sees half a file), and report.html next to it,
+    built from the same document (so that every writer of report.json, analyze's too, leaves the
+    page); return the document."""
+    document = build_report(record, tally, evidence)
     _write_atomically(path, json.dumps(document, indent=2, ensure_ascii=False) + "\n")
+    write_report_html(document, path.with_name(REPORT_HTML))
     return document
+
+
+def write_report_html(document: dict[str, Any], path: Path) -> None:
+    """report.html of ``document``, written atomically."""
+    _write_atomically(path, render_html(document))
 
 
 def temporary_sibling(path: Path) -> Path:

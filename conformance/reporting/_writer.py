@@ -1,4 +1,5 @@
-"""Writes the report directory: report.json and junit.xml after every case, capture.pcap at the end.
+"""Writes the report directory: report.json, report.html and junit.xml after every case, capture.pcap
+at the end.
 
 Writing after every case means that a run the endpoint kills, or a person stops, still leaves a report
 of everything done so far; the final write (in a ``finally``) completes it.
@@ -13,7 +14,7 @@ from pathlib import Path
 from conformance.engine import Case, CaseResult, Outcome, RunRecord
 from conformance.engine._channels import describe_error
 from conformance.reporting._coverage import WireTally
-from conformance.reporting._json import write_report_json
+from conformance.reporting._json import Evidence, write_report_json
 from conformance.reporting._junit import write_junit
 from conformance.reporting._pcap import write_pcap
 
@@ -35,6 +36,7 @@ class ReportWriter:
     def __init__(self, report_dir: Path) -> None:
         self.report_dir = report_dir
         self._tally = WireTally()
+        self._evidence = Evidence()
         self._last_write: float | None = None
         self._transcripts_written: set[str] = set()
 
@@ -59,7 +61,7 @@ class ReportWriter:
     def write(self, run: RunRecord, *, final: bool) -> None:
         self._last_write = time.monotonic()
         self.write_transcripts(run)
-        write_report_json(run, self.report_dir / REPORT_JSON, self._tally)
+        write_report_json(run, self.report_dir / REPORT_JSON, self._tally, self._evidence)
         write_junit(run, self.report_dir / JUNIT_XML)
         if final:
             try:
