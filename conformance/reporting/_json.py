@@ -15,6 +15,7 @@ from conformance.engine import CaseResult, Outcome, RunRecord
 from conformance.reporting._coverage import WireTally, coverage
 from conformance.reporting._evidence import CaseEvidence, MonitoringTally
 from conformance.reporting._html import render_html
+from conformance.reporting._qualification import qualification
 from conformance.transcripts._record import transcript_file_name
 
 REPORT_SCHEMA_ID = "meca-conformance/report/1"
@@ -123,6 +124,8 @@ def build_report(
     summary["unexpected_deviation_findings"] = sum(len(r.unexpected_deviations) for r in record.results)
     target = record.target
     options = record.options
+    cases = [_case_entry(result, evidence.cases.of(record, result)) for result in record.results]
+    covered = coverage(record, tally)
     return {
         "schema": REPORT_SCHEMA_ID,
         "suite": {
@@ -154,8 +157,9 @@ def build_report(
             "warnings": list(target.warnings),
         },
         "summary": summary,
-        "cases": [_case_entry(result, evidence.cases.of(record, result)) for result in record.results],
-        "coverage": coverage(record, tally),
+        "cases": cases,
+        "coverage": covered,
+        "qualification": qualification(record, cases, covered),
         "monitoring": evidence.monitoring.summary(record.started_at.timestamp()),
         "baseline": _baseline_entry(record),
         "error": record.error,

@@ -82,7 +82,7 @@ def hostile_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def clean_sequences_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """A conformant run of a few safety sequences and monitoring cases (timelines, the period)."""
     report_dir = tmp_path_factory.mktemp("sequences") / "report"
-    done = run_against(report_dir, None, "--select", "SEQ-ESTOP,SEQ-PSTOP2-PAUSE,MON-*")
+    done = run_against(report_dir, None, "--select", "SEQ-ESTOP,SEQ-PSTOP1,SEQ-PSTOP2-PAUSE,MON-*")
     assert done.returncode == 0, done.stdout + done.stderr
     return report_dir
 

@@ -146,3 +146,30 @@ def test_no_endpoint_text_reaches_the_page_source_unescaped(hostile_run: Path) -
     source = (hostile_run / "report.html").read_text(encoding="utf-8")
     assert "window.__pwned" in source  # the text is there …
     assert "<script>window" not in source  # … but never as markup
+
+
+def test_the_qualification_statement_names_firmware_versions_and_the_groups_that_do_not_conform(
+    page: Any, hostile_run: Path
+) -> None:
+    statement = _report(hostile_run)["qualification"]
+    assert "§3.2.2" in statement["does_not_conform"]  # [2007] with one field too many (§3.2.2)
+    group = next(g for g in statement["groups"] if g["name"] == "§3.2.2")
+    assert "CODE-2007" in group["deviating"] and group["verdict"] == "does not conform"
+    shown = page.locator("#qualification .statement").inner_text()
+    assert shown == statement["text"]
+    assert (
+        "firmware 11.1.4" in shown
+        and "meca-conformance 0.1.0, specs 1.0.0" in shown
+        and "no baseline" in shown
+    )
+    assert page.locator('#qualification tr[data-verdict="does not conform"]').count() == len(
+        statement["does_not_conform"]
+    )
+
+
+def test_a_group_whose_requirements_all_passed_conforms(clean_sequences_run: Path) -> None:
+    statement = _report(clean_sequences_run)["qualification"]
+    assert statement["does_not_conform"] == []
+    conforming = [g for g in statement["groups"] if g["verdict"] == "conforms"]
+    assert conforming and all(g["exercised"] == g["requirements"] and not g["deviating"] for g in conforming)
+    assert "§3.3.3" in statement["conforms"]  # both sequences of §3.3.3 (E-Stop, P-Stop 1) ran and passed
