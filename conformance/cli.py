@@ -159,6 +159,11 @@ def build_parser() -> argparse.ArgumentParser:
         command.add_argument(
             "--allow-stale", action="store_true", help="a stale baseline entry does not fail"
         )
+        loudness = command.add_mutually_exclusive_group()
+        loudness.add_argument(
+            "-q", "--quiet", action="store_true", help="only what did not pass; short summary"
+        )
+        loudness.add_argument("-v", "--verbose", action="store_true", help="every case and every finding")
 
     spec = sub.add_parser("spec", help="lint the YAML specs or print their coverage")
     spec_sub = spec.add_subparsers(dest="spec_command", parser_class=_Parser)

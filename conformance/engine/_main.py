@@ -295,6 +295,7 @@ def _live_run(
     err: TextIO,
 ) -> int:
     from conformance.reporting import ConsoleProgress, ReportWriter, print_summary
+    from conformance.reporting._console import verbosity
 
     report_dir = Path(getattr(args, "report_dir", None) or "conformance-report")
     try:
@@ -333,7 +334,7 @@ def _live_run(
                 else:
                     for warning in target.warnings:  # said once, before the first case
                         err.write(f"{PROG}: warning: {printable(warning)}\n")
-                    runner.listeners.append(ConsoleProgress(err))
+                    runner.listeners.append(ConsoleProgress.from_args(err, args))  # -q/-v (issue 13)
                 runner.run(cases, record)
         except KeyboardInterrupt as stop:
             record.interrupted = True
@@ -341,5 +342,5 @@ def _live_run(
             record.error = record.error or f"the run was interrupted ({interruption(stop)})"
         finally:
             writer.write(record, final=True)
-        print_summary(record, out, report_dir)
+        print_summary(record, out, report_dir, level=verbosity(args))
         return record.exit_code()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import textwrap
+import threading
 from pathlib import Path
 from typing import TextIO
 
@@ -12,39 +13,109 @@ from conformance.engine._wording import printable
 _WIDTH = 110
 
 
-class ConsoleProgress:
-    """``[12/240] CMD-SetJointVel passed`` per case; on a terminal the line is rewritten in place."""
+#: Outcomes that pass: on a terminal, they get no line of their own (the progress line counts them).
+PASSING = frozenset({Outcome.PASSED, Outcome.INFORMATIONAL})
+#: How often the progress line's elapsed time is refreshed while a case runs.
+TICK_S = 1.0
 
-    def __init__(self, stream: TextIO) -> None:
+QUIET, NORMAL, VERBOSE = -1, 0, 1
+
+
+def verbosity(args: object) -> int:
+    """``-q`` → QUIET, ``-v`` → VERBOSE, else NORMAL (for the arguments of run and replay)."""
+    if getattr(args, "quiet", False):
+        return QUIET
+    return VERBOSE if getattr(args, "verbose", False) else NORMAL
+
+
+class ConsoleProgress:
+    """What the console shows while the run goes on (stderr).
+
+    On a terminal: one progress line rewritten in place — cases done, elapsed time, the current case —
+    and a line of its own only for a case that did not pass. Not on a terminal (CI logs): one plain
+    line per case. ``-q``: nothing but what did not pass; ``-v``: every case, and the findings of each
+    deviation as it is found.
+    """
+
+    def __init__(self, stream: TextIO, level: int = NORMAL) -> None:
         self.stream = stream
-        self.live = bool(getattr(stream, "isatty", lambda: False)())
+        self.level = level
+        self.live = bool(getattr(stream, "isatty", lambda: False)()) and level > QUIET
+        self._lock = threading.Lock()
+        self._status = ""
+        self._stop = threading.Event()
+        self._ticker: threading.Thread | None = None
+        self._run: RunRecord | None = None
+        self._current = ""
+        self._done = 0
+
+    @classmethod
+    def from_args(cls, stream: TextIO, args: object) -> ConsoleProgress:
+        return cls(stream, verbosity(args))
 
     def run_started(self, run: RunRecord) -> None:
-        pass
+        self._run = run
+        if self.live:
+            self._ticker = threading.Thread(target=self._tick, name="console-progress", daemon=True)
+            self._ticker.start()
 
     def case_started(self, run: RunRecord, case: Case, index: int) -> None:
+        self._run, self._current, self._done = run, case.id, index - 1
         if self.live:
-            self._line(f"[{index}/{len(run.cases)}] {case.id} …", final=False)
+            self._redraw()
 
     def case_finished(self, run: RunRecord, result: CaseResult, index: int) -> None:
+        self._done = index
+        passing = result.outcome in PASSING
         line = f"[{index}/{len(run.cases)}] {result.case_id} {result.outcome.value}"
         if result.outcome in (Outcome.SKIPPED, Outcome.ERROR, Outcome.BLOCKED) and result.reason:
             line += f" ({result.reason})"
-        keep = result.outcome in (Outcome.DEVIATION, Outcome.ERROR) or not self.live
-        self._line(line, final=keep)
+        if self.level >= VERBOSE:
+            for deviation, known in zip(result.deviations, result.expected, strict=True):
+                line += f"\n    {deviation.requirement}{' (expected)' if known else ''}: {deviation.message}"
+                line += f" | observed {deviation.observed}"
+        if passing and (self.level == QUIET or (self.live and self.level == NORMAL)):
+            if self.live:
+                self._redraw()
+            return
+        self._print(line)
 
     def run_finished(self, run: RunRecord) -> None:
+        self._stop.set()
+        if self._ticker is not None:
+            self._ticker.join(timeout=2 * TICK_S)
         if self.live:
-            self.stream.write("\r\x1b[K")
+            with self._lock:
+                self.stream.write("\r\x1b[K")
+                self.stream.flush()
+
+    def _tick(self) -> None:
+        while not self._stop.wait(TICK_S):
+            self._redraw()
+
+    def _progress(self) -> str:
+        run = self._run
+        total = len(run.cases) if run is not None else 0
+        elapsed = run.duration_s if run is not None else 0.0
+        minutes, seconds = divmod(int(elapsed), 60)
+        return f"[{self._done}/{total}] {minutes:02d}:{seconds:02d} {self._current}"
+
+    def _redraw(self) -> None:
+        with self._lock:
+            if self._stop.is_set():
+                return
+            self.stream.write("\r\x1b[K" + printable(self._progress())[:_WIDTH])
             self.stream.flush()
 
-    def _line(self, text: str, *, final: bool) -> None:
+    def _print(self, text: str) -> None:
         text = printable(text)
-        if self.live:
-            self.stream.write("\r\x1b[K" + text[:_WIDTH] + ("\n" if final else ""))
-        else:
-            self.stream.write(text + "\n")
-        self.stream.flush()
+        with self._lock:
+            if self.live:
+                # the kept line replaces the progress line, which is drawn again below it
+                self.stream.write("\r\x1b[K" + text + "\n" + printable(self._progress())[:_WIDTH])
+            else:
+                self.stream.write(text + "\n")
+            self.stream.flush()
 
 
 def _row(cells: list[str], widths: list[int]) -> str:
@@ -121,6 +192,23 @@ def summary_text(record: RunRecord, report_dir: Path | None = None) -> str:
     return printable("\n".join(lines)) + "\n"
 
 
-def print_summary(record: RunRecord, stream: TextIO, report_dir: Path | None = None) -> None:
-    stream.write(summary_text(record, report_dir))
+def short_summary(record: RunRecord, report_dir: Path | None = None) -> str:
+    """The ``-q`` summary: the counts on one line, and where the report is."""
+    counts = record.counts()
+    shown = ", ".join(f"{counts[o]} {o.value}" for o in Outcome if counts[o] or o is Outcome.PASSED)
+    lines = [f"meca-conformance: {len(record.results)} cases: {shown}; exit {record.exit_code()}"]
+    stale = record.stale_baseline()
+    if stale:
+        lines.append(f"stale baseline entries: {len(stale)}" + (" (allowed)" if record.allow_stale else ""))
+    if record.error:
+        lines.append(f"run error: {record.error}")
+    if report_dir is not None:
+        lines.append(f"report: {report_dir}/report.html")
+    return printable("\n".join(lines)) + "\n"
+
+
+def print_summary(
+    record: RunRecord, stream: TextIO, report_dir: Path | None = None, level: int = NORMAL
+) -> None:
+    stream.write(short_summary(record, report_dir) if level == QUIET else summary_text(record, report_dir))
     stream.flush()
