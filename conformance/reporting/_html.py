@@ -10,6 +10,7 @@ script (its nonce) run, so an escaping slip could still not execute the endpoint
 from __future__ import annotations
 
 import html
+import math
 import secrets
 from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
@@ -436,6 +437,16 @@ def _coverage(coverage: Mapping[str, Any]) -> str:
     return "".join(parts)
 
 
+def _ticks(top: float, count: int = 6) -> list[float]:
+    """Round tick values from 0 to ``top``: steps of 1, 2 or 5 times a power of ten."""
+    if not top > 0:
+        return [0.0]
+    raw = top / count
+    power = 10 ** math.floor(math.log10(raw))
+    step = next(m * power for m in (1, 2, 5, 10) if m * power >= raw)
+    return [round(i * step, 9) for i in range(int(top / step) + 1)]
+
+
 def _monitoring(monitoring: Mapping[str, Any]) -> str:
     points = [
         (float(p[0]), float(p[1]))
@@ -464,11 +475,10 @@ def _monitoring(monitoring: Mapping[str, Any]) -> str:
         f'x2="{width - right}" y2="{height - bottom}"/>',
         f'<line class="axis" x1="{left}" y1="{top}" x2="{left}" y2="{height - bottom}"/>',
     ]
-    for i in range(6):
-        value = y_max * i / 5
-        shapes.append(f'<text x="{left - 6}" y="{y(value) + 4:.1f}" text-anchor="end">{value:.1f}</text>')
-        t = t_max * i / 5
-        shapes.append(f'<text x="{x(t):.1f}" y="{height - bottom + 16}" text-anchor="middle">{t:.0f}</text>')
+    for value in _ticks(y_max):
+        shapes.append(f'<text x="{left - 6}" y="{y(value) + 4:.1f}" text-anchor="end">{value:g}</text>')
+    for t in _ticks(t_max):
+        shapes.append(f'<text x="{x(t):.1f}" y="{height - bottom + 16}" text-anchor="middle">{t:g}</text>')
     shapes.append(f'<text x="{(width + left) / 2}" y="{height - 4}" text-anchor="middle">run time (s)</text>')
     shapes.append(
         f'<text x="14" y="{(height - bottom) / 2}" transform="rotate(-90 14 {(height - bottom) / 2})" '
