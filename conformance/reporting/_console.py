@@ -21,13 +21,6 @@ TICK_S = 1.0
 QUIET, NORMAL, VERBOSE = -1, 0, 1
 
 
-def verbosity(args: object) -> int:
-    """``-q`` → QUIET, ``-v`` → VERBOSE, else NORMAL (for the arguments of run and replay)."""
-    if getattr(args, "quiet", False):
-        return QUIET
-    return VERBOSE if getattr(args, "verbose", False) else NORMAL
-
-
 class ConsoleProgress:
     """What the console shows while the run goes on (stderr).
 
@@ -48,10 +41,6 @@ class ConsoleProgress:
         self._run: RunRecord | None = None
         self._current = ""
         self._done = 0
-
-    @classmethod
-    def from_args(cls, stream: TextIO, args: object) -> ConsoleProgress:
-        return cls(stream, verbosity(args))
 
     def run_started(self, run: RunRecord) -> None:
         self._run = run
