@@ -17,6 +17,8 @@ from wire.proxy import RewriteBody, WireProxy
 from conformance.emulator import EmulatorConfig, EmulatorThread
 
 REPO = Path(__file__).resolve().parents[2]
+#: The emulator loads the specs as it starts: on a loaded CI machine that takes longer than its default.
+START_TIMEOUT_S = 60.0
 
 #: What a hostile endpoint writes into its texts: it must show as text and never run.
 HOSTILE = "<script>window.__pwned=1</script>"
@@ -48,7 +50,9 @@ def run_against(
     """``meca-conformance run --target`` against an emulator (``emulator``: EmulatorConfig fields, e.g. a
     mutant's ``robot_class``), through a WireProxy with ``rules`` when given."""
     config = EmulatorConfig(host="127.0.0.1", control_port=0, monitor_port=0, stimulus_port=0, **emulator)
-    with EmulatorThread(config) as robot:
+    robot = EmulatorThread(config)
+    robot.start(timeout=START_TIMEOUT_S)
+    try:
         ports = (robot.control_port, robot.monitor_port)
         proxy = WireProxy("127.0.0.1", *ports, rules=rules) if rules is not None else None
         if proxy is not None:
@@ -63,6 +67,8 @@ def run_against(
         finally:
             if proxy is not None:
                 proxy.stop()
+    finally:
+        robot.stop()
 
 
 @pytest.fixture(scope="session")
