@@ -87,6 +87,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="joint velocity of suite motion, %% (default 10 on a real target, 100 on the bundled emulator)",
     )
     run.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
+    # Check selection (see `meca-conformance checks`): names or globs, comma-separated.
+    run.add_argument("--checks", default=None, metavar="NAME,…", help="apply only these checks")
+    run.add_argument("--exclude-checks", default=None, metavar="NAME,…", help="leave these checks out")
 
     emulate = sub.add_parser("emulate", help="serve the reference MCS500 emulator")
     emulate.add_argument("--host", default="127.0.0.1")
@@ -143,6 +146,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="which side to judge (auto: both, only the robot in meca-conformance's own capture.pcap)",
     )
     analyze.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
+
+    listing = sub.add_parser("checks", help="list every registered check, what it judges and enforces")
+    listing.add_argument("--json", action="store_true", help="print the listing as JSON")
+    listing.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
 
     # report --html, diff, baseline update: implemented in conformance.reporting._commands (issue 13).
     report = sub.add_parser("report", help="rebuild report.html from a report.json")
@@ -205,7 +212,16 @@ OPTION_NAMES = {
 
 def run_config(args: argparse.Namespace) -> RunConfig:
     """The run that ``meca-conformance run …`` asks for (raises ConfigError on a bad value)."""
-    return _config(args, seed=args.seed, velocity=args.velocity, select=args.select)
+    from conformance.app._config import names_option
+
+    return _config(
+        args,
+        seed=args.seed,
+        velocity=args.velocity,
+        select=args.select,
+        checks=names_option(args.checks),
+        exclude_checks=names_option(args.exclude_checks) or (),
+    )
 
 
 def replay_config(args: argparse.Namespace) -> RunConfig:
@@ -214,7 +230,13 @@ def replay_config(args: argparse.Namespace) -> RunConfig:
 
 
 def _config(
-    args: argparse.Namespace, *, seed: int = 0, velocity: float | None = None, select: str | None = None
+    args: argparse.Namespace,
+    *,
+    seed: int = 0,
+    velocity: float | None = None,
+    select: str | None = None,
+    checks: tuple[str, ...] | None = None,
+    exclude_checks: tuple[str, ...] = (),
 ) -> RunConfig:
     """The options ``run`` and ``replay`` share, and those of ``run`` only (``replay`` has no seed,
     velocity or selection: its transcripts say what to send)."""
@@ -239,6 +261,8 @@ def _config(
         specs_dir=args.specs,
         allow_stale=args.allow_stale,
         verbosity=-1 if args.quiet else 1 if args.verbose else 0,
+        checks=checks,
+        exclude_checks=exclude_checks,
     )
 
 
@@ -271,6 +295,8 @@ def _dispatch(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
         if args.spec_command == "lint":
             return app.spec_lint(args.specs)
         return app.spec_coverage(args.specs)
+    if args.command == "checks":
+        return app.list_checks(args.specs, as_json=args.json)
     if args.command == "emulate":
         return app.emulate(args)
     if args.command == "analyze":

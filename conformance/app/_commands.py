@@ -11,10 +11,21 @@ from pathlib import Path
 
 
 def spec_lint(specs_dir: Path | None) -> int:
-    """``spec lint``: 0 when ``specs_dir`` (default: the bundled specs) is valid, else 1."""
+    """``spec lint``: 0 when ``specs_dir`` (default: the bundled specs) is valid, else 1. Besides the
+    spec's own rules, every constraining key must be enforced by a registered check (constraint-enforced,
+    checks/_enforcement.py: the spec package may not import the checks, so the rule comes in here)."""
     from conformance import spec
+    from conformance.checks import enforcement_problems
 
-    return spec.lint_main(specs_dir if specs_dir is not None else spec.default_specs_dir())
+    specs = specs_dir if specs_dir is not None else spec.default_specs_dir()
+    return spec.lint_main(specs, extra_rules=(enforcement_problems,))
+
+
+def list_checks(specs_dir: Path | None, *, as_json: bool) -> int:
+    """``checks``: every registered check with the requirements it judges and the spec keys it enforces."""
+    from conformance.checks import checks_main
+
+    return checks_main(specs_dir, as_json=as_json)
 
 
 def spec_coverage(specs_dir: Path | None) -> int:

@@ -37,6 +37,14 @@ class ConfigError(ValueError):
         self.problem = problem
 
 
+def names_option(text: str | None) -> tuple[str, ...] | None:
+    """``NAME,NAME,…`` as ``--checks`` / ``--exclude-checks`` take it; ``None`` when the option is not
+    given. The names are checked by :class:`RunConfig` (one place for every front end)."""
+    if text is None:
+        return None
+    return tuple(item.strip() for item in text.split(",") if item.strip())
+
+
 @dataclass(frozen=True)
 class RunConfig:
     """What a conformance run is asked to do (interfaces.md, "CLI"); checked when it is built."""

@@ -5,7 +5,21 @@ offline with the same verdicts (architecture.md). ``registered_checks()`` lists 
 property each verifies; ``select_checks`` picks some by name or glob.
 """
 
-from conformance.checks._findings import Deviation, Finding, Note, merge_findings
+from conformance.checks._client import (
+    client_command_conforms,
+    client_command_terminated,
+    client_session_conforms,
+)
+from conformance.checks._enforcement import (
+    ENFORCEMENT_RULE,
+    RECORDED_GAPS,
+    SPEC_KEYS,
+    constraints_of,
+    enforcement_problems,
+)
+from conformance.checks._findings import Deviation, Finding, Note, locate, merge_findings
+from conformance.checks._listing import checks_lines, checks_listing, checks_main
+from conformance.checks._liveness import monitoring_port_served, silence_while_alive
 from conformance.checks._messages import (
     message_framing,
     message_grammar,
@@ -21,9 +35,16 @@ from conformance.checks._monitoring import (
     periodic_codes,
     periodic_set_conformance,
     split_cycles,
+    state_change_reported,
     timestamps_monotonic,
 )
-from conformance.checks._motion import checkpoint_reported, eob_eom_conformance, position_reached
+from conformance.checks._motion import (
+    checkpoint_reported,
+    eob_eom_conformance,
+    motion_not_answered,
+    position_reached,
+    queued_setting_in_order,
+)
 from conformance.checks._observed import (
     CONTROL,
     MONITORING,
@@ -33,10 +54,20 @@ from conformance.checks._observed import (
     observe_stream,
     port_name,
 )
-from conformance.checks._registry import Check, check, check_enabled, registered_checks, select_checks
+from conformance.checks._profile import joint_positions_within_limits
+from conformance.checks._registry import (
+    Check,
+    UnknownCheck,
+    check,
+    check_enabled,
+    registered_checks,
+    select_checks,
+)
 from conformance.checks._replies import (
+    activation_refused,
     alternate_codes,
     banner_received,
+    command_answered,
     equivalent_reply,
     error_mode_entered,
     generic_codes,
@@ -44,8 +75,12 @@ from conformance.checks._replies import (
     is_for_mcs500,
     overlong_command_rejected,
     precondition_refusal,
+    refused_during_step,
     refused_in_error_mode,
+    replies_for_arguments,
+    reply_as_documented,
     reply_code_documented,
+    reply_for_argument,
     second_control_connection_refused,
     syntax_error_rejected,
     unknown_command_rejected,
@@ -54,11 +89,12 @@ from conformance.checks._replies import (
 from conformance.checks._requirements import PROTOCOL_RULES, Rule, soften_open
 from conformance.checks._sequences import (
     ExpectedMessage,
+    message_not_sent,
     sequence_connection_closed,
     sequence_motion_stopped,
     sequence_step_conformance,
 )
-from conformance.checks._settings import setting_value_conforms
+from conformance.checks._settings import setting_reads_back, setting_value_conforms
 from conformance.checks._status import (
     STATUS_FIELDS,
     status_after_command,
@@ -69,8 +105,11 @@ from conformance.checks._values import first_int, floats_of, timestamp_of, value
 
 __all__ = [
     "CONTROL",
+    "ENFORCEMENT_RULE",
     "MONITORING",
     "PROTOCOL_RULES",
+    "RECORDED_GAPS",
+    "SPEC_KEYS",
     "STATUS_FIELDS",
     "Check",
     "Deviation",
@@ -80,14 +119,25 @@ __all__ = [
     "Observed",
     "ObservedMessage",
     "Rule",
+    "UnknownCheck",
+    "activation_refused",
     "alternate_codes",
     "banner_received",
     "check",
     "check_enabled",
     "checkpoint_reported",
+    "checks_lines",
+    "checks_listing",
+    "checks_main",
+    "client_command_conforms",
+    "client_command_terminated",
+    "client_session_conforms",
+    "command_answered",
+    "constraints_of",
     "cycle_timestamps",
     "enabled_set_reported",
     "end_of_cycle_last",
+    "enforcement_problems",
     "eob_eom_conformance",
     "equivalent_reply",
     "error_mode_entered",
@@ -96,11 +146,16 @@ __all__ = [
     "generic_codes",
     "invalid_argument_rejected",
     "is_for_mcs500",
+    "joint_positions_within_limits",
+    "locate",
     "merge_findings",
     "message_framing",
     "message_grammar",
+    "message_not_sent",
     "messages_of",
     "monitoring_period_conformance",
+    "monitoring_port_served",
+    "motion_not_answered",
     "no_blanks_on_monitoring_port",
     "observe_stream",
     "overlong_command_rejected",
@@ -110,18 +165,26 @@ __all__ = [
     "port_name",
     "position_reached",
     "precondition_refusal",
+    "queued_setting_in_order",
+    "refused_during_step",
     "refused_in_error_mode",
     "registered_checks",
+    "replies_for_arguments",
+    "reply_as_documented",
     "reply_code_documented",
+    "reply_for_argument",
     "second_control_connection_refused",
     "select_checks",
     "sent_on_documented_port",
     "sequence_connection_closed",
     "sequence_motion_stopped",
     "sequence_step_conformance",
+    "setting_reads_back",
     "setting_value_conforms",
+    "silence_while_alive",
     "soften_open",
     "split_cycles",
+    "state_change_reported",
     "status_after_command",
     "status_change_announced",
     "status_values",

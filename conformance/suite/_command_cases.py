@@ -3,23 +3,23 @@ unmet, wrong arity, boundary-outside arguments (Table 1: 1003 / 1005 / 1011 / 10
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
-    Deviation,
     Note,
+    command_answered,
     invalid_argument_rejected,
     is_for_mcs500,
     precondition_refusal,
     refused_in_error_mode,
     reply_code_documented,
+    reply_for_argument,
+    setting_reads_back,
     status_after_command,
     values_of,
 )
-from conformance.protocol import parse_float
 from conformance.suite._arguments import (
     InvalidValue,
     invalid_values,
@@ -189,46 +189,6 @@ READBACK_TOLERANCE = {"SetRtc": 5.0}
 NOT_RESTORED = frozenset({"SetRtc"})
 
 
-def _same_value(sent: str, read: str, tolerance: float = 1e-6) -> bool:
-    a, b = parse_float(sent), parse_float(read)
-    if a is not None and b is not None:
-        return math.isclose(a, b, rel_tol=1e-6, abs_tol=tolerance)
-    return sent.strip() == read.strip()
-
-
-def _readback_findings(
-    command: CommandSpec, sent: Sequence[str], read: Sequence[str] | None
-) -> list[Deviation]:
-    if read is None:
-        return [
-            Deviation(
-                command.id,
-                command.section,
-                f"{command.readback} reads back {list(sent)}",
-                "no readable reply",
-                f"the value set by {command.name} could not be read back",
-            )
-        ]
-    if command.variadic:
-        return []  # compared by the monitoring cases (the set reported by [2117])
-    if command.readback and command.readback.startswith("GetRt"):
-        return []  # real-time states (outputs, vacuum) follow with a delay: judged by their own cases
-    compared = list(read[: len(sent)])
-    tolerance = READBACK_TOLERANCE.get(command.name, 1e-6)
-    same = all(_same_value(s, r, tolerance) for s, r in zip(sent, compared, strict=False))
-    if len(compared) < len(sent) or not same:
-        return [
-            Deviation(
-                command.id,
-                command.section,
-                f"{command.readback} reads back {list(sent)}",
-                f"{list(read)}",
-                f"the value read back after {command.name} differs from the value set",
-            )
-        ]
-    return []
-
-
 def _read_back(driver: Driver, command: CommandSpec, args: Sequence[str]) -> list[str] | None:
     """The value read back; user joint limits read back only while enabled (DR › GetJointLimits p. 237)."""
     if command.name != "SetJointLimits":
@@ -242,52 +202,17 @@ def _read_back(driver: Driver, command: CommandSpec, args: Sequence[str]) -> lis
         driver.exchange(f"SetJointLimitsCfg({previous})")
 
 
-def _replies_by_arg(specs: SpecSet, command: CommandSpec, args: Sequence[str]) -> set[int] | None:
-    table = command.replies_by_arg
-    for index, arg in enumerate(command.args):
-        mapping = table.get(arg.name)
-        if mapping is not None and index < len(args):
-            codes = mapping.get(str(args[index]).strip())
-            if codes is not None:
-                return set(codes)
-    return None
-
-
 def _judge_reply(driver: Driver, command: CommandSpec, exchange: Exchange, args: Sequence[str]) -> bool:
     """Judge the reply of an accepted command; True when it was a success (not a refusal)."""
     specs = driver.specs
     message = exchange.message
     if message is None:
-        if command.replies and not _queued(command):
-            finding = Deviation(
-                command.id,
-                command.section,
-                f"a reply among {sorted(command.replies)}",
-                "no reply before the barrier",
-                f"{command.name} was not answered",
-                exchange.transcript,
-            )
-            if "replies" in command.open_keys:
-                driver.report(Note(command.id, command.section, "no reply", finding.message))
-            else:
-                driver.report(finding)
+        driver.judge(command_answered, command, None, exchange.transcript)
         return True
     driver.exercise(f"CODE-{message.code}")
     driver.judge(reply_code_documented, command, message, specs.codes, exchange.transcript)
-    refused = _is_refusal(specs, message.code)
-    by_arg = _replies_by_arg(specs, command, args)
-    if not refused and by_arg is not None and message.code not in by_arg:
-        driver.report(
-            Deviation(
-                command.id,
-                command.section,
-                f"[{'] or ['.join(str(c) for c in sorted(by_arg))}] for {invocation(command.name, args)}",
-                str(message),
-                f"{command.name} answered with the reply of another argument value",
-                exchange.transcript,
-            )
-        )
-    return not refused
+    driver.judge(reply_for_argument, command, args, message, specs.codes, exchange.transcript)
+    return not _is_refusal(specs, message.code)
 
 
 def accepted_case(specs: SpecSet, command: CommandSpec) -> Case:
@@ -316,12 +241,12 @@ def accepted_case(specs: SpecSet, command: CommandSpec) -> Case:
                         driver.status_message(),
                         expected,
                         command.id,
-                        command.section,
                         text,
                     )
             elif success and command.readback and command.readback != "GetStatusRobot":
                 read = _read_back(driver, command, args)
-                driver.report(*_readback_findings(command, args, read))
+                tolerance = READBACK_TOLERANCE.get(command.name, 1e-6)
+                driver.judge(setting_reads_back, command, args, read, tolerance)
         finally:
             _undo(driver, command)
             driver.restore_setting(command, before)
@@ -353,7 +278,11 @@ def other_robot_case(specs: SpecSet, command: CommandSpec) -> Case:
         exchange = driver.exchange(text)
         if exchange.message is None:
             driver.report(
-                Note(command.id, command.section, "no reply", f"an MCS500 did not answer {command.name}")
+                Note(
+                    requirement=command.id,
+                    observed="no reply",
+                    message=f"an MCS500 did not answer {command.name}",
+                )
             )
             return
         driver.judge(reply_code_documented, command, exchange.message, specs.codes, exchange.transcript)

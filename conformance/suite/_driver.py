@@ -9,10 +9,11 @@ from __future__ import annotations
 
 from collections.abc import Callable, Collection, Iterable, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, NoReturn
+from typing import TYPE_CHECKING, NoReturn, ParamSpec
 
 from conformance.checks import (
     STATUS_FIELDS,
+    Check,
     Deviation,
     Finding,
     Note,
@@ -20,17 +21,20 @@ from conformance.checks import (
     check_enabled,
     generic_codes,
     payload_conforms,
+    reply_as_documented,
     select_checks,
+    setting_value_conforms,
     soften_open,
     values_of,
 )
 from conformance.engine import WAIT_SECONDS, BarrierMode, SuiteError, Wait
 from conformance.engine._wording import shown_message
-from conformance.protocol import RobotMessage
+from conformance.protocol import RobotMessage, parse_float
 from conformance.spec import load_specs
-from conformance.suite._cases import section_of
 from conformance.transcript import TranscriptEntry
 from conformance.transport import DeadlineExceeded, ReceivedMessage
+
+P = ParamSpec("P")
 
 if TYPE_CHECKING:
     from conformance.engine import CaseContext
@@ -126,17 +130,15 @@ def _activated(wanted: bool) -> Callable[[dict[str, int]], bool]:
     return lambda values: values.get("as") == (1 if wanted else 0)
 
 
-def _same_values(before: Sequence[str], after: Sequence[str]) -> bool:
-    """Two readbacks of one setting agree: the same numbers (to 1e-4, the readback's rounding), or the
-    same text where a field is not a number. Only the fields both have are compared."""
-    for old, new in zip(before, after, strict=False):
-        try:
-            if abs(float(old) - float(new)) > 1e-4 * max(1.0, abs(float(old))):
-                return False
-        except ValueError:
-            if old.strip() != new.strip():
-                return False
-    return True
+def _readback_tolerance(values: Sequence[str]) -> float:
+    """How far two readbacks of one setting may differ: 1e-4 of the largest value (at least 1e-4), the
+    readback's rounding."""
+    largest = 1.0
+    for value in values:
+        number = parse_float(value)
+        if number is not None:
+            largest = max(largest, abs(number))
+    return 1e-4 * largest
 
 
 def _leading_status(message: RobotMessage) -> dict[str, int]:
@@ -171,23 +173,39 @@ class Driver:
         return self.ctx.recorder.since(mark)
 
     # ------------------------------------------------------------------ verdicts
-    def judge(self, check: Callable[..., list[Finding]], *args: Any, **kwargs: Any) -> list[Finding]:
-        """Apply a registered check (unless deselected) and report what it finds.
+    def judge(self, check: Check[P], *args: P.args, **kwargs: P.kwargs) -> list[Finding]:
+        """Apply a registered check (unless the run's selection leaves it out) and report its findings.
 
-        Deviations on requirements whose kind is ``open`` become notes (the sources leave them open);
-        so do all findings on a command entry marked ``open`` in commands.yaml.
+        The arguments are type-checked against the check's own signature. Deviations on requirements
+        whose kind is ``open`` become notes (the sources leave them open); so do all findings on a
+        command entry marked ``open`` in commands.yaml. A finding on a requirement the check does not
+        declare it judges is the suite's defect (``SuiteError``), never the endpoint's.
         """
-        name = getattr(check, "__name__", str(check))
-        if not check_enabled(name, self._selection):
+        if not self.check_selected(check.name):
             return []
-        findings = soften_open(check(*args, **kwargs), self.specs.requirements)
-        findings = [self._open_command(f) for f in findings]
+        findings = self._apply(check, check(*args, **kwargs))
         if findings:
             self.ctx.report(*findings)
         return findings
 
+    def judge_once(self, key: str, check: Check[P], *args: P.args, **kwargs: P.kwargs) -> list[Finding]:
+        """As :meth:`judge`, for a path many cases share (set-ups, the barrier): what the check finds is
+        reported the first time only, under ``key``, for the whole run."""
+        if not self.check_selected(check.name) or self.ctx.memory.seen(key):
+            return []
+        findings = self._apply(check, check(*args, **kwargs))
+        if findings:
+            self.ctx.report_once(key, *findings)
+        return findings
+
+    def _apply(self, check: Check[P], found: list[Finding]) -> list[Finding]:
+        stray = sorted({f.requirement for f in found if not check.judges_requirement(f.requirement)})
+        if stray:
+            raise SuiteError(f"check {check.name} reported on {', '.join(stray)}, which it does not judge")
+        return [self._open_command(f) for f in soften_open(found, self.specs.requirements)]
+
     def check_selected(self, name: str) -> bool:
-        """True when the run's check selection includes ``name``."""
+        """True when the run's check selection (``--checks`` / ``--exclude-checks``) includes ``name``."""
         return check_enabled(name, self._selection)
 
     def _open_command(self, finding: Finding) -> Finding:
@@ -197,10 +215,9 @@ class Driver:
         if command is None or not command.open:
             return finding
         return Note(
-            finding.requirement,
-            finding.section,
-            finding.observed,
-            f"{finding.message} (the manual does not say how an MCS500 behaves here: expected by our "
+            requirement=finding.requirement,
+            observed=finding.observed,
+            message=f"{finding.message} (the manual does not say how an MCS500 behaves here: expected by our "
             f"reading {finding.expected})",
         )
 
@@ -319,18 +336,11 @@ class Driver:
                 self._answers_no_command(silence)
             fallback = BarrierMode.REPLY
         self.ctx.memory.barrier = fallback
-        section = self.specs.requirements["CMD-SyncCmdQueue"].section
-        self.ctx.report_once(
-            "barrier-SyncCmdQueue",
-            Deviation(
-                "CMD-SyncCmdQueue",
-                section,
-                silence.awaited,
-                f"nothing within {silence.timeout:g} s, while the endpoint answers other commands; "
-                f"the run falls back to the barrier {fallback.value}",
-                "SyncCmdQueue(n) is not answered with [2097][n] (RC › SyncCmdQueue)",
-            ),
+        sent = (
+            f"SyncCmdQueue(n) (nothing within {silence.timeout:g} s, while the endpoint answers other "
+            f"commands; the run falls back to the barrier {fallback.value})"
         )
+        self.judge_once("barrier-SyncCmdQueue", reply_as_documented, "CMD-SyncCmdQueue", sent, None, {2097})
 
     def _answers_no_command(self, silence: DeadlineExceeded) -> NoReturn:
         """Neither SyncCmdQueue nor GetStatusRobot is answered: if the endpoint is alive all the same
@@ -446,11 +456,10 @@ class Driver:
         self.ctx.report_once(
             f"setup-failed:{goal}",
             Deviation(
-                requirement,
-                section_of(self.specs, requirement),
-                expected,
-                observed,
-                f"the set-up shared by many cases could not reach '{goal}' on this endpoint",
+                requirement=requirement,
+                expected=expected,
+                observed=observed,
+                message=f"the set-up shared by many cases could not reach '{goal}' on this endpoint",
             ),
         )
         self.ctx.block(goal, requirement, f"expected {expected}; observed {observed}")
@@ -503,17 +512,9 @@ class Driver:
                 goal, requirement, f"{text} answered {expected} and reaching '{goal}'",
                 f"reply {observed}; status then {_status_text(values)}",
             )  # fmt: skip
-        if reply is None or reply.code not in success:
-            self.ctx.report_once(
-                f"setup-reply:{requirement}",
-                Deviation(
-                    requirement,
-                    section_of(self.specs, requirement),
-                    f"{expected} in reply to {text}",
-                    f"{observed} (the robot reached '{goal}' all the same)",
-                    f"{text} during a set-up was not answered as documented",
-                ),
-            )
+        sent = f"{text} during a set-up (the robot reached '{goal}' all the same)"
+        answer = reply.message if reply is not None else None
+        self.judge_once(f"setup-reply:{requirement}", reply_as_documented, requirement, sent, answer, success)
         return values
 
     def activate(self) -> dict[str, int]:
@@ -598,14 +599,16 @@ class Driver:
         # Judged by state, as the other set-ups: the setting must read back as it was, or every later
         # case runs on a setting it did not choose. Said once per setter for the run.
         after = self.read_setting(setter, args)
-        if after is not None and not _same_values(values, after):
-            self.ctx.report_once(
+        if after is not None:
+            restored = f"after {setter.name}({','.join(args)}) put it back (later cases run on it)"
+            tolerance = _readback_tolerance(values)
+            self.judge_once(
                 f"restore:{setter.name}",
-                Deviation(
-                    setter.id,
-                    setter.section,
-                    f"{setter.readback} reads back {','.join(values)} after {setter.name}({','.join(args)})",
-                    ",".join(after),
-                    "restoring a setting did not hold: later cases run on another value",
-                ),
+                setting_value_conforms,
+                setter.id,
+                setter.readback or setter.name,
+                list(values),
+                after,
+                restored,
+                tolerance,
             )

@@ -7,20 +7,23 @@ deadline, never for a fixed time.
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
-    Deviation,
+    ExpectedMessage,
     cycle_timestamps,
     enabled_set_reported,
     end_of_cycle_last,
+    message_not_sent,
     messages_of,
     monitoring_period_conformance,
     no_blanks_on_monitoring_port,
     periodic_set_conformance,
     sent_on_documented_port,
+    sequence_step_conformance,
     status_change_announced,
     timestamps_monotonic,
     values_of,
@@ -117,7 +120,6 @@ def _judge_periodic_set(
         default_periodic_codes(driver.specs) | expected,
         driver.specs.codes,
         requirement,
-        section,
         open_default_codes(driver.specs),
         min_cycles,
     )
@@ -133,24 +135,16 @@ def _judge_stream(driver: Driver, received: Sequence[ReceivedMessage]) -> None:
 
 
 def state_on_connect_case(specs: SpecSet) -> Case:
-    requirement, section = rule(specs, "MON-STATE-ON-CONNECT")
+    requirement = "MON-STATE-ON-CONNECT"
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
         monitor = ctx.open_monitor()
         received = collect_cycles(driver, monitor, 1, since=0)
         _judge_stream(driver, received)
-        codes = [m.code for m in received]
-        if 2007 not in codes:
-            driver.report(
-                Deviation(
-                    requirement,
-                    section,
-                    "[3000] and the status [2007] before or with the first cycle",
-                    f"codes {codes[:20]}",
-                    "a new monitoring connection did not get the robot's initial state",
-                )
-            )
+        status = [ExpectedMessage(2007)]
+        step = "a new monitoring connection, up to its first complete cycle"
+        driver.judge(sequence_step_conformance, status, messages_of(received), True, requirement, step)
 
     return make_case(
         specs,
@@ -187,7 +181,7 @@ def default_set_case(specs: SpecSet) -> Case:
 
 
 def interval_case(specs: SpecSet) -> Case:
-    requirement, section = rule(specs, "MON-INTERVAL")
+    requirement = "MON-INTERVAL"
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -209,7 +203,6 @@ def interval_case(specs: SpecSet) -> Case:
                     cycle_timestamps(messages_of(received)),
                     interval,
                     requirement,
-                    section,
                     0.25,
                     [m.time for m in ends],
                 )
@@ -238,9 +231,9 @@ def replace_case(specs: SpecSet) -> Case:
             monitor = ctx.open_monitor()
             set_realtime(driver, ["All"])
             reply = set_realtime(driver, ["2201"])
-            driver.judge(enabled_set_reported, reply, {2201}, requirement, section)
+            driver.judge(enabled_set_reported, reply, {2201}, requirement)
             read = driver.exchange("GetRealTimeMonitoring()").message
-            driver.judge(enabled_set_reported, read, {2201}, requirement, section)
+            driver.judge(enabled_set_reported, read, {2201}, requirement)
             received = collect_cycles(driver, monitor, CYCLES + 2)
             _judge_stream(driver, received)
             _judge_periodic_set(driver, received, {2201}, requirement, section)
@@ -265,7 +258,7 @@ def all_case(specs: SpecSet) -> Case:
         with realtime_set_restored(driver):
             monitor = ctx.open_monitor()
             reply = set_realtime(driver, ["All"])
-            driver.judge(enabled_set_reported, reply, everything, requirement, section)
+            driver.judge(enabled_set_reported, reply, everything, requirement)
             received = collect_cycles(driver, monitor, CYCLES + 2)
             _judge_stream(driver, received)
             periodic = {code for code in everything if specs.codes[code].prd}
@@ -326,7 +319,7 @@ def _status_announcer(activation: int) -> Callable[[list[ReceivedMessage]], bool
 
 
 def state_change_case(specs: SpecSet) -> Case:
-    requirement, section = rule(specs, "MON-STATE-ON-CHANGE")
+    requirement = "MON-STATE-ON-CHANGE"
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -349,7 +342,6 @@ def state_change_case(specs: SpecSet) -> Case:
                 messages_of(received),
                 dict(expected),
                 requirement,
-                section,
                 command,
             )
 
@@ -365,7 +357,7 @@ def state_change_case(specs: SpecSet) -> Case:
 
 
 def events_case(specs: SpecSet) -> Case:
-    requirement, section = rule(specs, "MON-EVENTS")
+    requirement = "MON-EVENTS"
 
     def run(ctx: CaseContext) -> None:
         driver = Driver(ctx)
@@ -375,18 +367,11 @@ def events_case(specs: SpecSet) -> Case:
         mark = monitor.mark()
         driver.clear_motion()
         try:
-            try:
+            with contextlib.suppress(DeadlineExceeded):
                 monitor.wait_for({2044}, timeout=driver.wait_s(EVENT_WAIT_S), since=mark)
-            except DeadlineExceeded:
-                driver.report(
-                    Deviation(
-                        requirement,
-                        section,
-                        "[2044][The motion was cleared.] on the monitoring port",
-                        "no [2044]",
-                        "ClearMotion was not announced on the monitoring port",
-                    )
-                )
+            cleared = messages_of(monitor.since(mark))
+            step = "ClearMotion, on the monitoring port"
+            driver.judge(sequence_step_conformance, [ExpectedMessage(2044)], cleared, True, requirement, step)
         finally:
             driver.resume()
 
@@ -431,18 +416,12 @@ def control_copy_case(specs: SpecSet) -> Case:
         # Off again: after the reply, a full monitoring cycle later, nothing periodic on control.
         mark = control.mark()
         collect_cycles(driver, monitor, 3)
-        window = driver.barrier(mark)
-        late = [m for m in window if m.code == END_OF_CYCLE]
-        if len(late) > 1:
-            driver.report(
-                Deviation(
-                    requirement,
-                    section,
-                    "no periodic data on the control port after SetCtrlPortMonitoring(0)",
-                    f"{len(late)} [2230] on the control port",
-                    "the copy of the monitoring stream did not stop",
-                )
-            )
+        # One [2230] may already be on its way when the reply comes: a second one means the copy goes on.
+        late = messages_of(driver.barrier(mark))
+        cycle_ends = [i for i, m in enumerate(late) if m.code == END_OF_CYCLE]
+        after_first = late[cycle_ends[0] + 1 :] if cycle_ends else []
+        off = "on the control port after SetCtrlPortMonitoring(0) and one more cycle"
+        driver.judge(message_not_sent, [ExpectedMessage(END_OF_CYCLE)], after_first, requirement, off)
 
     return make_case(
         specs,

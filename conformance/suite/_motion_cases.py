@@ -8,22 +8,28 @@ checkpoints and barriers, never with sleeps.
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from conformance.checks import (
-    Deviation,
+    ExpectedMessage,
     Note,
     checkpoint_reported,
     eob_eom_conformance,
     floats_of,
+    message_not_sent,
     messages_of,
+    motion_not_answered,
     position_reached,
+    queued_setting_in_order,
+    sequence_step_conformance,
+    setting_value_conforms,
     status_after_command,
     values_of,
 )
 from conformance.suite._arguments import number_text
-from conformance.suite._cases import make_case, rule
+from conformance.suite._cases import make_case
 from conformance.suite._driver import ASYNCHRONOUS_CODES, EVENT_WAIT_S, REPLY_WAIT_S, Driver
 from conformance.suite._motion_plan import MOTION_WAIT_S, MotionPlanner, next_checkpoint, run_with_planner
 from conformance.transport import DeadlineExceeded
@@ -72,7 +78,6 @@ def joints_reached(driver: Driver, planner: MotionPlanner) -> None:
             target,
             tolerance,
             command.id,
-            command.section,
         )
 
 
@@ -90,7 +95,6 @@ def pose_reached(driver: Driver, planner: MotionPlanner) -> None:
         target,
         0.01,
         command.id,
-        command.section,
     )
 
 
@@ -116,10 +120,14 @@ def checkpoints_in_order(driver: Driver, planner: MotionPlanner) -> None:
     window = driver.barrier(mark)
     driver.judge(checkpoint_reported, numbers, messages_of(window), False)
     # MC › SetCheckpoint says [3030] goes to both ports; Table 3 does not list it (ERRATA-I-23).
-    requirement, section = rule(driver.specs, "MON-CHECKPOINT-3030")
+    requirement = "MON-CHECKPOINT-3030"
     on_monitor = [m for m in monitor.since(monitor_mark) if m.code == 3030]
     driver.report(
-        Note(requirement, section, f"{len(on_monitor)} [3030] on the monitoring port", "recorded (I-23)")
+        Note(
+            requirement=requirement,
+            observed=f"{len(on_monitor)} [3030] on the monitoring port",
+            message="recorded (I-23)",
+        )
     )
 
 
@@ -146,7 +154,7 @@ def cleared_checkpoints(driver: Driver, planner: MotionPlanner) -> None:
     driver.judge(checkpoint_reported, numbers, messages_of(window), True)
     status = driver.status_message()
     command = driver.specs.commands["ClearMotion"]
-    driver.judge(status_after_command, status, {"pm": 1}, command.id, command.section, "ClearMotion")
+    driver.judge(status_after_command, status, {"pm": 1}, command.id, "ClearMotion")
     driver.resume()
 
 
@@ -154,46 +162,30 @@ def pause_keeps_queue(driver: Driver, planner: MotionPlanner) -> None:
     pause = driver.specs.commands["PauseMotion"]
     resume = driver.specs.commands["ResumeMotion"]
     driver.await_reply("PauseMotion()", {2042}, REPLY_WAIT_S)
-    driver.judge(
-        status_after_command, driver.status_message(), {"pm": 1}, pause.id, pause.section, "PauseMotion"
-    )
+    driver.judge(status_after_command, driver.status_message(), {"pm": 1}, pause.id, "PauseMotion")
     mark = driver.control.mark()
     number = next_checkpoint(driver)
     driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joint_target()) + ")")
     driver.exchange(f"SetCheckpoint({number})")
     planner.moved = True
     held = driver.barrier(mark)
-    if any(m.code == 3030 and (m.body or "").strip() == str(number) for m in held):
-        driver.report(
-            Deviation(
-                pause.id,
-                pause.section,
-                "queued motion waits while paused",
-                f"[3030][{number}] before ResumeMotion",
-                "motion queued while paused was executed without ResumeMotion",
-            )
-        )
+    checkpoint = [ExpectedMessage(3030, (str(number),))]
+    driver.judge(
+        message_not_sent, checkpoint, messages_of(held), pause.id, "while paused, before ResumeMotion"
+    )
     resume_mark = driver.control.mark()
     driver.resume()
-    try:
+    with contextlib.suppress(DeadlineExceeded):
         driver.wait_for(
             lambda r: r.code == 3030 and (r.body or "").strip() == str(number),
             since=resume_mark,
             timeout=MOTION_WAIT_S,
         )
-    except DeadlineExceeded:
-        driver.report(
-            Deviation(
-                resume.id,
-                resume.section,
-                f"[3030][{number}] once the motion resumed",
-                "no checkpoint",
-                "the queue kept during the pause did not run after ResumeMotion",
-            )
-        )
+    resumed = messages_of(driver.control.since(resume_mark))
     driver.judge(
-        status_after_command, driver.status_message(), {"pm": 0}, resume.id, resume.section, "ResumeMotion"
+        sequence_step_conformance, checkpoint, resumed, True, resume.id, "the queue kept while paused"
     )
+    driver.judge(status_after_command, driver.status_message(), {"pm": 0}, resume.id, "ResumeMotion")
 
 
 def eob_eom(driver: Driver, planner: MotionPlanner) -> None:
@@ -224,7 +216,7 @@ def queued_setting_waits(driver: Driver, planner: MotionPlanner) -> None:
     GetRtTrf and GetTrf report the most recently received TRF (DR chapter introduction), so the proof is
     the TCP pose (GetRtTargetCartPos, computed with the TRF in effect): a TRF 5 mm along z moves it 5 mm.
     """
-    requirement, section = rule(driver.specs, "PROTO-QUEUED")
+    requirement = "PROTO-QUEUED"
     trf = _frame(driver, "GetTrf()", 2014)
     if trf is None:
         driver.ctx.skip("GetTrf gave no TRF to restore")
@@ -238,16 +230,6 @@ def queued_setting_waits(driver: Driver, planner: MotionPlanner) -> None:
         mark = driver.control.mark()
         driver.exchange(f"SetCheckpoint({number})")
         while_paused = planner.pose()
-        if not _close(while_paused, start):
-            driver.report(
-                Deviation(
-                    requirement,
-                    section,
-                    f"TCP pose still {start} while the queued SetTrf waits behind the paused motion",
-                    f"{while_paused}",
-                    "a queued setting took effect before the motion queued ahead of it",
-                )
-            )
         driver.resume()
         driver.wait_for(
             lambda r: r.code == 3030 and (r.body or "").strip() == str(number),
@@ -255,17 +237,7 @@ def queued_setting_waits(driver: Driver, planner: MotionPlanner) -> None:
             timeout=MOTION_WAIT_S,
         )
         after = planner.pose()
-        shift = abs(after[2] - start[2])
-        if abs(shift - 5.0) > 0.01 or abs(after[0] - start[0]) > 0.01 or abs(after[1] - start[1]) > 0.01:
-            driver.report(
-                Deviation(
-                    requirement,
-                    section,
-                    f"TCP pose {start} shifted 5 mm along z once the queue reached SetTrf",
-                    f"{after}",
-                    "the queued SetTrf did not take effect when the queue reached it",
-                )
-            )
+        driver.judge(queued_setting_in_order, requirement, start, while_paused, after, 5.0)
     finally:
         driver.known_state(activated=True)
         driver.exchange("SetTrf(" + ",".join(number_text(v) for v in trf) + ")")
@@ -273,7 +245,7 @@ def queued_setting_waits(driver: Driver, planner: MotionPlanner) -> None:
 
 
 def instantaneous_setting_immediate(driver: Driver, planner: MotionPlanner) -> None:
-    requirement, section = rule(driver.specs, "PROTO-INSTANTANEOUS")
+    requirement = "PROTO-INSTANTANEOUS"
     reply = driver.exchange("GetTimeScaling()").message
     previous = values_of(reply)[0] if reply is not None and reply.code == 2015 and reply.body else "100"
     wanted = "50" if float(previous) != 50 else "60"
@@ -284,37 +256,19 @@ def instantaneous_setting_immediate(driver: Driver, planner: MotionPlanner) -> N
         driver.exchange(f"SetCheckpoint({number})")
         driver.exchange(f"SetTimeScaling({wanted})")
         read = driver.exchange("GetTimeScaling()").message
-        value = floats_of(read) if read is not None and read.code == 2015 else None
-        if not value or abs(value[0] - float(wanted)) > 1e-6:
-            driver.report(
-                Deviation(
-                    requirement,
-                    section,
-                    f"time scaling {wanted} at once, although motion is queued and paused",
-                    str(read),
-                    "an instantaneous command waited for the motion queue",
-                )
-            )
+        value = values_of(read) if read is not None and read.code == 2015 else None
+        at_once = "at once, although motion is queued and paused"
+        driver.judge(setting_value_conforms, requirement, "GetTimeScaling", [wanted], value, at_once)
     finally:
         driver.exchange(f"SetTimeScaling({previous})")
         driver.known_state(activated=True)
 
 
 def no_success_reply(driver: Driver, planner: MotionPlanner) -> None:
-    requirement, section = rule(driver.specs, "PROTO-MOTION-NO-SUCCESS-REPLY")
+    requirement = "PROTO-MOTION-NO-SUCCESS-REPLY"
     exchange = driver.exchange("MoveJoints(" + ",".join(number_text(v) for v in planner.joints()) + ")")
-    replies = [m for m in exchange.messages if m.code is not None and m.code not in ASYNCHRONOUS_CODES]
-    if replies:
-        driver.report(
-            Deviation(
-                requirement,
-                section,
-                "no reply to an accepted motion command",
-                str(replies[0].message),
-                "a motion command got a non-error reply",
-                exchange.transcript,
-            )
-        )
+    received = exchange.robot_messages()
+    driver.judge(motion_not_answered, requirement, received, ASYNCHRONOUS_CODES, exchange.transcript)
     planner.checkpoint()
 
 
@@ -322,10 +276,6 @@ def _frame(driver: Driver, request: str, code: int) -> list[float] | None:
     reply = driver.exchange(request).message
     values = floats_of(reply) if reply is not None and reply.code == code else None
     return values[:4] if values is not None and len(values) >= 4 else None
-
-
-def _close(a: list[float], b: list[float]) -> bool:
-    return all(abs(x - y) <= 0.001 for x, y in zip(a, b, strict=True))
 
 
 def motion_cases(specs: SpecSet) -> list[Case]:

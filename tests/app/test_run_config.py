@@ -199,7 +199,7 @@ def test_an_unknown_check_name_is_refused_naming_the_option_that_gave_it(
 ) -> None:
     with pytest.raises(ConfigError) as refused:
         RunConfig(**fields)  # type: ignore[arg-type]
-    assert refused.value.field == field and "no check matches" in refused.value.problem
+    assert refused.value.field == field and "no check is named" in refused.value.problem
 
 
 def test_the_run_options_take_the_velocity_default_of_the_target() -> None:

@@ -26,7 +26,13 @@ def _case(case_id: str) -> Case:
     )
 
 
-DEVIATION = Deviation("CODE-2007", "3.2.2", "[as, hs]", "[2007][0,<b>]", "one field too many")
+DEVIATION = Deviation(
+    requirement="CODE-2007",
+    section="3.2.2",
+    expected="[as, hs]",
+    observed="[2007][0,<b>]",
+    message="one field too many",
+)
 
 
 def _results() -> list[CaseResult]:
