@@ -3,15 +3,13 @@
 from __future__ import annotations
 
 import json
-import os
 import re
-import subprocess
-import sys
 import time
 from pathlib import Path
 
 import jsonschema
 import pytest
+from cli_process import meca_conformance
 
 from conformance.reporting import report_schema
 
@@ -19,23 +17,9 @@ pytestmark = pytest.mark.end_to_end
 REPO = Path(__file__).resolve().parents[2]
 
 
-def _meca_conformance(*args: str, cwd: Path, timeout: float = 180) -> subprocess.CompletedProcess[str]:
-    environment = dict(os.environ)
-    environment["PYTHONPATH"] = os.pathsep.join(filter(None, [str(REPO), environment.get("PYTHONPATH")]))
-    return subprocess.run(
-        [sys.executable, "-m", "conformance", *args],
-        cwd=cwd,
-        env=environment,
-        capture_output=True,
-        text=True,
-        timeout=timeout,
-        check=False,
-    )
-
-
 def test_a_quick_run_against_the_bundled_emulator_exits_0_with_no_deviation(tmp_path: Path) -> None:
     started = time.monotonic()
-    completed = _meca_conformance("run", "--profile", "quick", "--report-dir", "tmp", cwd=tmp_path)
+    completed = meca_conformance("run", "--profile", "quick", "--report-dir", "tmp", cwd=tmp_path)
     elapsed = time.monotonic() - started
     report = json.loads((tmp_path / "tmp" / "report.json").read_text())
     problems = [
@@ -64,12 +48,12 @@ def _readme_unreachable_requirements() -> set[str]:
 
 
 def test_list_and_dry_run_of_the_real_suite_connect_to_nothing(tmp_path: Path) -> None:
-    listed = _meca_conformance("run", "--list", cwd=tmp_path)
+    listed = meca_conformance("run", "--list", cwd=tmp_path)
     assert listed.returncode == 0, listed.stderr
     ids = [line.split()[0] for line in listed.stdout.splitlines() if line.strip()]
     assert ids and len(ids) == len(set(ids))
     # A target nobody listens on: a dry run must not even try it.
-    dry = _meca_conformance("run", "--dry-run", "--target", "192.0.2.1", "--report-dir", "r", cwd=tmp_path)
+    dry = meca_conformance("run", "--dry-run", "--target", "192.0.2.1", "--report-dir", "r", cwd=tmp_path)
     assert dry.returncode == 0, dry.stderr
     assert "nothing is connected" in dry.stdout
     assert "cannot connect" not in dry.stdout  # no case even tried the network
@@ -85,7 +69,7 @@ def test_against_a_target_without_allow_motion_no_motion_command_goes_over_the_w
 
     motion = {name.lower() for name in motion_command_names(load_specs().commands.values())}
     with EmulatorThread(EmulatorConfig(stimulus_port=None)) as emulator:
-        completed = _meca_conformance(
+        completed = meca_conformance(
             "run", "--profile", "quick", "--report-dir", "r", "--target", "127.0.0.1",
             "--control-port", str(emulator.control_port), "--monitor-port", str(emulator.monitor_port),
             cwd=tmp_path,

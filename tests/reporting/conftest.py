@@ -6,12 +6,12 @@ from __future__ import annotations
 import os
 import shutil
 import subprocess
-import sys
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import pytest
+from cli_process import meca_conformance
 from wire.proxy import RewriteBody, WireProxy
 
 from conformance.emulator import EmulatorConfig, EmulatorThread
@@ -28,20 +28,6 @@ HOSTILE = "<script>window.__pwned=1</script>"
 HOSTILE_SELECTION = (
     "PROTO-BANNER*,CMD-ActivateRobot,CMD-Delay*,SEQ-ESTOP,MON-STATE-ON-CONNECT,CMD-GetStatusRobot"
 )
-
-
-def meca_conformance(*args: str, cwd: Path, timeout: float = 300) -> subprocess.CompletedProcess[str]:
-    environment = dict(os.environ)
-    environment["PYTHONPATH"] = os.pathsep.join(filter(None, [str(REPO), environment.get("PYTHONPATH")]))
-    return subprocess.run(
-        [sys.executable, "-m", "conformance", *args],
-        cwd=cwd,
-        env=environment,
-        capture_output=True,
-        text=True,
-        timeout=timeout,
-        check=False,
-    )
 
 
 def run_against(

@@ -8,9 +8,10 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from cli_process import meca_conformance
 from mutants.mutants import WrongJointVelReplyCode
 
-from .conftest import meca_conformance, run_against
+from .conftest import run_against
 
 SELECTION = "CMD-GetJointVel and not Limit and not TX,CMD-GetStatusRobot and not TX"
 DEVIATION = ("CMD-GetJointVel", "CMD-GetJointVel")

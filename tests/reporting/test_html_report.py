@@ -9,8 +9,9 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from cli_process import meca_conformance
 
-from .conftest import HOSTILE, meca_conformance
+from .conftest import HOSTILE
 
 
 def _report(report_dir: Path) -> dict[str, Any]:
