@@ -87,6 +87,10 @@ class RunConfig:
     examples_db: Path | None = None
     #: Shrink failing generated examples on a target other than the bundled emulator (``--shrink``).
     shrink: bool = False
+    #: A baseline entry that no longer deviates does not fail the run (``--allow-stale``).
+    allow_stale: bool = False
+    #: The console: -1 ``-q``, 0 normal, 1 ``-v`` (reporting/_console.py).
+    verbosity: int = 0
 
     def __post_init__(self) -> None:
         if self.target is not None and not self.target.strip():

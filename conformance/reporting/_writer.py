@@ -1,4 +1,5 @@
-"""Writes the report directory: report.json and junit.xml after every case, capture.pcap at the end.
+"""Writes the report directory: report.json, report.html and junit.xml after every case, capture.pcap
+at the end.
 
 Writing after every case means that a run the endpoint kills, or a person stops, still leaves a report
 of everything done so far; the final write (in a ``finally``) completes it.
@@ -10,10 +11,10 @@ import sys
 import time
 from pathlib import Path
 
-from conformance.engine import Case, CaseResult, Outcome, RunRecord
+from conformance.engine import Case, CaseResult, Outcome, RunRecord, motion_command_names
 from conformance.engine._channels import describe_error
 from conformance.reporting._coverage import WireTally
-from conformance.reporting._json import write_report_json
+from conformance.reporting._json import Evidence, write_report_json
 from conformance.reporting._junit import write_junit
 from conformance.reporting._pcap import write_pcap
 
@@ -35,6 +36,7 @@ class ReportWriter:
     def __init__(self, report_dir: Path) -> None:
         self.report_dir = report_dir
         self._tally = WireTally()
+        self._evidence = Evidence()
         self._last_write: float | None = None
         self._transcripts_written: set[str] = set()
 
@@ -59,7 +61,7 @@ class ReportWriter:
     def write(self, run: RunRecord, *, final: bool) -> None:
         self._last_write = time.monotonic()
         self.write_transcripts(run)
-        write_report_json(run, self.report_dir / REPORT_JSON, self._tally)
+        write_report_json(run, self.report_dir / REPORT_JSON, self._tally, self._evidence)
         write_junit(run, self.report_dir / JUNIT_XML)
         if final:
             try:
@@ -73,10 +75,20 @@ class ReportWriter:
         from conformance.transcripts import dump_transcript
         from conformance.transcripts._record import failing_case_transcript, transcript_file_name
 
+        motion_commands: frozenset[str] = frozenset()
+        periodic_codes: frozenset[int] = frozenset()
         for result in run.results:
             if result.outcome not in FAILED_OUTCOMES or result.case_id in self._transcripts_written:
                 continue
             self._transcripts_written.add(result.case_id)
+            if not motion_commands and run.specs is not None:
+                # A run's specs may be a partial stand-in (tests): what it lacks is not guarded.
+                commands = getattr(run.specs, "commands", {})
+                codes = getattr(run.specs, "codes", {})
+                motion_commands = motion_command_names(
+                    c for c in commands.values() if hasattr(c, "category") and hasattr(c, "execution")
+                )
+                periodic_codes = frozenset(code for code, spec in codes.items() if getattr(spec, "prd", None))
             first, end = result.transcript_span
             document = failing_case_transcript(
                 result.case_id,
@@ -86,6 +98,8 @@ class ReportWriter:
                 tuple(run.recorder.entries[first:end]),
                 result.deviations,
                 result.reason,
+                motion_commands=motion_commands,
+                periodic_codes=periodic_codes,
             )
             path = self.report_dir / transcript_file_name(result.case_id)
             try:
