@@ -9,6 +9,7 @@ from conformance.spec._loader import PRIMARY_MODEL, Inspection, inspect_specs, l
 from conformance.spec._location import default_specs_dir
 from conformance.spec._model import (
     ArgSpec,
+    CartesianForm,
     ChapterCommand,
     CodeSpec,
     CommandSpec,
@@ -30,6 +31,7 @@ from conformance.spec._model import (
     command_name_of,
 )
 from conformance.spec._problems import RULES, Problem, SpecError
+from conformance.spec._profiles import is_profile_path, load_robot_file, robot_named_by_banner, select_robot
 from conformance.spec._reports import coverage_lines, coverage_main, lint_main
 from conformance.spec._states import (
     STATUS_VARIABLES,
@@ -77,6 +79,7 @@ __all__ = [
     "TABLES",
     "ArgSpec",
     "ArgValue",
+    "CartesianForm",
     "ChapterCommand",
     "CodeSpec",
     "CommandRule",
@@ -112,7 +115,11 @@ __all__ = [
     "coverage_main",
     "default_specs_dir",
     "inspect_specs",
+    "is_profile_path",
     "leading_section",
     "lint_main",
+    "load_robot_file",
     "load_specs",
+    "robot_named_by_banner",
+    "select_robot",
 ]

@@ -12,6 +12,7 @@ from typing import Any
 
 from conformance.spec._model import (
     ArgSpec,
+    CartesianForm,
     ChapterCommand,
     CodeSpec,
     CommandSpec,
@@ -290,6 +291,20 @@ def build_erratum(data: Mapping[str, Any]) -> Erratum:
     )
 
 
+def _cartesian(data: Any) -> CartesianForm | None:
+    if not isinstance(data, dict):
+        return None
+    vendor = data.get("vendor_form")
+    vendor = vendor if isinstance(vendor, dict) else {}
+    return CartesianForm(
+        arity=int(data["arity"]),
+        commands=frozenset(str(name) for name in data.get("commands", ())),
+        moves=frozenset(str(name) for name in data.get("moves", ())),
+        vendor_arity=int(vendor["arity"]) if "arity" in vendor else None,
+        vendor_positions=tuple(int(index) for index in vendor.get("positions", ())),
+    )
+
+
 def _ranges(data: Any) -> Mapping[str, Range]:
     # The direct children that are ranges; nested groups stay reachable through RobotProfile.node().
     ranges: dict[str, Range] = {}
@@ -312,11 +327,16 @@ def build_robot(data: Mapping[str, Any], source_file: str) -> RobotProfile:
     banner = data.get("banner")
     if isinstance(banner, dict):
         banner = banner.get("format")
+    joints = _ranges(data.get("joints"))
+    order = data.get("joint_order")
     return RobotProfile(
         model=str(data["model"]),
-        joints=_ranges(data.get("joints")),
+        joints=joints,
         settings=_ranges(data.get("settings")),
         monitoring=_ranges(data.get("monitoring")),
+        joint_order=tuple(str(name) for name in order) if isinstance(order, list) else tuple(joints),
+        command_set=str(data.get("command_set") or data["model"]),
+        cartesian=_cartesian(data.get("cartesian")),
         work_zone=_frozen(data.get("work_zone") or {}),
         banner=banner,
         geometry=_frozen(data.get("geometry") or {}),

@@ -33,6 +33,7 @@ from conformance.spec._model import (
     SpecSet,
 )
 from conformance.spec._problems import Problem, SpecError
+from conformance.spec._profiles import joint_problems
 from conformance.spec._schema import ROBOT_SCHEMA, SCHEMA_OF_FILE, validate_document
 from conformance.spec._states import build_states
 from conformance.spec._yaml import read_yaml
@@ -141,6 +142,7 @@ def _build_parts(documents: dict[str, Any], robot_files: list[str]) -> tuple[Spe
                 )
             )
         robots[expected] = robot
+        problems.extend(joint_problems(robot))
     parts = SpecParts(
         codes=tuple(build_code(item) for item in documents["codes.yaml"]["codes"]),
         commands=tuple(build_command(item) for item in documents["commands.yaml"]["commands"]),

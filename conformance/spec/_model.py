@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import MappingProxyType
 
@@ -143,6 +143,19 @@ def range_of(node: object) -> Range | None:
 
 
 @dataclass(frozen=True)
+class CartesianForm:
+    """robots/<model>.yaml ``cartesian``: the pose vector of the Cartesian commands and the padded
+    form the vendor client sends (interop "Cartesian arguments"; ERRATA-P-1)."""
+
+    arity: int
+    commands: frozenset[str]
+    moves: frozenset[str] = frozenset()
+    vendor_arity: int | None = None
+    #: Where value i of the pose stands in the vendor form; every other value there must be 0.
+    vendor_positions: tuple[int, ...] = ()
+
+
+@dataclass(frozen=True)
 class RobotProfile:
     """robots/<model>.yaml: joint limits, setting ranges and defaults, identity of one model."""
 
@@ -150,6 +163,11 @@ class RobotProfile:
     joints: Mapping[str, Range]
     settings: Mapping[str, Range]
     monitoring: Mapping[str, Range]
+    #: The keys of ``joints`` in the order of a joint vector (joint n is ``joint_order[n-1]``).
+    joint_order: tuple[str, ...] = ()
+    #: The model whose rows of commands.yaml and codes.yaml (their ``robots`` lists) this robot serves.
+    command_set: str = ""
+    cartesian: CartesianForm | None = None
     work_zone: Mapping[str, object] = field(default_factory=lambda: _EMPTY)
     banner: str | None = None  # a regular expression for the [3000] text
     geometry: Mapping[str, object] = field(default_factory=lambda: _EMPTY)
@@ -157,6 +175,30 @@ class RobotProfile:
     firmware: object = None
     source_file: str = ""
     data: Mapping[str, object] = field(default_factory=lambda: _EMPTY)  # the whole file, as loaded
+
+    @property
+    def joint_count(self) -> int:
+        """The arity of a joint vector (GetJoints, MoveJoints, the joint-limit commands' ``n``)."""
+        return len(self.joint_order)
+
+    @property
+    def serves(self) -> str:
+        """The model name to look for in a command's or code's ``robots`` list."""
+        return self.command_set or self.model
+
+    def runs(self, robots: tuple[str, ...]) -> bool:
+        """True when an entry whose ``robots`` list is ``robots`` applies to this robot (an empty list
+        means every robot)."""
+        return not robots or self.serves in robots
+
+    def banner_model(self) -> str | None:
+        """The model name this robot's banner gives (``banner.template``), e.g. ``MCS500``."""
+        template = self.node("banner.template")
+        if isinstance(template, str):
+            match = re.match(r"Connected to\s+(\S+)", template)
+            if match is not None:
+                return match.group(1)
+        return self.product_type
 
     def node(self, key: str) -> object:
         """The value at a dotted key of the profile file (``settings.move_jump_approach_vel.vel``)."""
@@ -426,7 +468,7 @@ class SpecSet:
     commands: Mapping[str, CommandSpec]
     sequences: Mapping[str, SequenceSpec]
     protocol: ProtocolSpec
-    robot: RobotProfile  # the MCS500 profile: the model the suite is written for
+    robot: RobotProfile  # the profile of the robot under test (default: the primary model, MCS500)
     errata: Mapping[str, Erratum]
     requirements: Mapping[str, Requirement]  # every id of every file
     robots: Mapping[str, RobotProfile] = field(default_factory=lambda: MappingProxyType({}))
@@ -441,6 +483,13 @@ class SpecSet:
             cached = StateModel(self.states, self.commands)
             self.__dict__["_state_model"] = cached  # not a field: equality and hashing ignore it
         return cached
+
+    def for_robot(self, robot: RobotProfile) -> SpecSet:
+        """The same specs about another robot profile (``--robot``): ``robot`` becomes :attr:`robot`
+        and one of :attr:`robots`."""
+        robots = dict(self.robots)
+        robots[robot.model] = robot
+        return replace(self, robot=robot, robots=MappingProxyType(robots))
 
     def command(self, name: str) -> CommandSpec:
         """The command ``name`` (a leading silent-prefix dash and arguments are ignored)."""

@@ -26,6 +26,7 @@ RULES: Mapping[str, str] = MappingProxyType(
         "errata-exists": "every errata reference names an entry of errata.yaml",
         "affects-exists": "every requirement id an erratum affects exists",
         "robot-model": "robots/<model>.yaml states model: <model> (profile keys resolve by file name)",
+        "robot-joints": "a profile's joint_order names each of its joints once and joint_count is its length",
         "profile-ref": "every argument profile key resolves to a range in robots/<model>.yaml",
         "range-agrees-with-profile": "a literal min/max of an argument equals the profile's bound",
         "chapter-commands-covered": "each command named in protocol.yaml chapter_commands has an entry",

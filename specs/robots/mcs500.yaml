@@ -14,6 +14,15 @@ revision: 1
 joint_count: 4
 joint_order: [theta1, theta2, d3, theta4]   # joint n of SetJointLimits/GetJointLimits(n) is joint_order[n-1]
 
+# Cartesian commands take one pose x, y, z, γ (BT › Pose; MC chapter). The vendor client sends the
+# 6-value form x, y, z, 0, 0, γ of the six-axis robots (interop "Cartesian arguments"; ERRATA-P-1):
+# vendor_form.positions[i] is where pose value i stands in it, and the other values must be 0.
+cartesian:
+  arity: 4
+  commands: [MovePose, MoveLin, MoveLinRelTrf, MoveLinRelWrf, MoveLinVelTrf, MoveLinVelWrf, MoveJump, SetTrf, SetWrf]
+  moves: [MovePose, MoveLin, MoveJump, MoveLinRelTrf, MoveLinRelWrf, MoveLinVelTrf, MoveLinVelWrf]   # planned in Cartesian space
+  vendor_form: {arity: 6, positions: [0, 1, 2, 5]}
+
 # Mechanical / factory joint limits (BT › Joint positions and last joint turn configuration; facts §7).
 # GetModelJointLimits(n) reports these; user limits (SetJointLimits) must lie inside them.
 joints:
