@@ -87,11 +87,12 @@ def build_parser() -> argparse.ArgumentParser:
         help="joint velocity of suite motion, %% (default 10 on a real target, 100 on the bundled emulator)",
     )
     run.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
+    run.add_argument("--robot", default=None, metavar="MODEL|FILE", help=ROBOT_HELP)
     # Check selection (see `meca-conformance checks`): names or globs, comma-separated.
     run.add_argument("--checks", default=None, metavar="NAME,…", help="apply only these checks")
     run.add_argument("--exclude-checks", default=None, metavar="NAME,…", help="leave these checks out")
 
-    emulate = sub.add_parser("emulate", help="serve the reference MCS500 emulator")
+    emulate = sub.add_parser("emulate", help="serve the reference emulator (an MCS500 unless --robot)")
     emulate.add_argument("--host", default="127.0.0.1")
     emulate.add_argument("--control-port", type=_port, default=10000, metavar="N")
     emulate.add_argument("--monitor-port", type=_port, default=10001, metavar="N")
@@ -99,6 +100,9 @@ def build_parser() -> argparse.ArgumentParser:
     emulate.add_argument("--firmware", default=None, metavar="X.Y.Z")
     emulate.add_argument("--state-dir", type=Path, default=None, metavar="DIR")
     emulate.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
+    emulate.add_argument(
+        "--robot", default=None, metavar="MODEL|FILE", help="act as this robot profile (default mcs500)"
+    )
 
     replay = sub.add_parser(
         "replay", help="run transcripts (docs/transcripts.md) against an endpoint (default: bundled emulator)"
@@ -121,6 +125,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--lint", action="store_true", help="only validate the transcripts (exit 1 on problems)"
     )
     replay.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
+    replay.add_argument("--robot", default=None, metavar="MODEL|FILE", help=ROBOT_HELP)
 
     analyze = sub.add_parser("analyze", help="judge a pcap or pcapng capture offline (robot and client side)")
     analyze.add_argument("capture", type=Path, metavar="CAPTURE", help="a .pcap or .pcapng file")
@@ -146,6 +151,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="which side to judge (auto: both, only the robot in meca-conformance's own capture.pcap)",
     )
     analyze.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
+    analyze.add_argument("--robot", default=None, metavar="MODEL|FILE", help=ROBOT_HELP)
 
     listing = sub.add_parser("checks", help="list every registered check, what it judges and enforces")
     listing.add_argument("--json", action="store_true", help="print the listing as JSON")
@@ -158,6 +164,12 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--specs", type=Path, default=None, metavar="DIR", help="spec directory")
     return parser
 
+
+#: ``--robot`` of run, replay and analyze (RunConfig.robot).
+ROBOT_HELP = (
+    "robot profile: a model of specs/robots/ or a profile file "
+    "(default: the model the banner names, else mcs500)"
+)
 
 #: How the fields of a RunConfig are spelt on this command line (for the message of a bad value).
 OPTION_NAMES = {
@@ -176,6 +188,7 @@ OPTION_NAMES = {
     "list_only": "--list",
     "dry_run": "--dry-run",
     "specs_dir": "--specs",
+    "robot": "--robot",
     "checks": "--checks",
     "exclude_checks": "--exclude-checks",
 }
@@ -230,6 +243,7 @@ def _config(
         list_only=args.list,
         dry_run=args.dry_run,
         specs_dir=args.specs,
+        robot=args.robot,
         checks=checks,
         exclude_checks=exclude_checks,
     )

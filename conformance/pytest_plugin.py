@@ -41,6 +41,7 @@ OPTION_NAMES = {
     "max_duration_s": "--conformance-max-duration",
     "baseline": "--conformance-baseline",
     "specs_dir": "--conformance-specs",
+    "robot": "--conformance-robot",
     "checks": "--conformance-checks",
     "exclude_checks": "--conformance-exclude-checks",
 }
@@ -75,6 +76,12 @@ def pytest_addoption(parser: pytest.Parser) -> None:
         help="also write report.json, junit.xml, pcap",
     )
     group.addoption("--conformance-specs", default=None, metavar="DIR", help="spec directory")
+    group.addoption(
+        "--conformance-robot",
+        default=None,
+        metavar="MODEL|FILE",
+        help="robot profile: a model of specs/robots/ or a profile file (default mcs500)",
+    )
     # Check selection, as `meca-conformance run --checks / --exclude-checks`.
     group.addoption("--conformance-checks", default=None, metavar="NAME,…", help="apply only these checks")
     group.addoption("--conformance-exclude-checks", default=None, metavar="NAME,…", help="leave checks out")
@@ -106,6 +113,7 @@ def run_config(config: pytest.Config) -> RunConfig:
         max_duration_s=config.getoption("conformance_max_duration"),
         baseline=path("conformance_baseline"),
         specs_dir=path("conformance_specs"),
+        robot=config.getoption("conformance_robot"),
         checks=names_option(config.getoption("conformance_checks")),
         exclude_checks=names_option(config.getoption("conformance_exclude_checks")) or (),
     )

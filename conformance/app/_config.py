@@ -79,6 +79,11 @@ class RunConfig:
     dry_run: bool = False
     #: Another spec directory than the bundled ``specs/``.
     specs_dir: Path | None = None
+    #: The robot profile the run is about (``--robot``): a model of ``specs/robots/`` or the path of a
+    #: profile file (``fixtures/robots/ts400.yaml``). ``None``: the model the target's banner names
+    #: when ``specs/robots/`` has its profile, else the primary model (MCS500). The bundled emulator
+    #: acts as this profile.
+    robot: str | None = None
     #: Names or globs of the checks to apply (``--checks``); ``None`` applies every registered check.
     checks: tuple[str, ...] | None = None
     #: Names or globs of checks not to apply (``--exclude-checks``), taken away from ``checks``.
@@ -99,6 +104,8 @@ class RunConfig:
             velocity_percent(self.velocity_percent, emulated=True)
         except ValueError as error:
             raise ConfigError("velocity_percent", str(error)) from None
+        if self.robot is not None and not self.robot.strip():
+            raise ConfigError("robot", "an empty robot model")
         bound = self.max_duration_s
         if bound is not None and not (math.isfinite(bound) and bound > 0):
             raise ConfigError("max_duration_s", f"must be a number of seconds more than 0, not {bound:g}")

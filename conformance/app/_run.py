@@ -62,9 +62,24 @@ def load_specs(config: RunConfig) -> SpecSet:
     from conformance import spec
 
     try:
-        return spec.load_specs(config.specs_dir)
+        loaded = spec.load_specs(config.specs_dir)
     except spec.SpecError as error:
         raise UsageError(f"the specs do not load: {error}") from None
+    try:
+        return spec.select_robot(loaded, config.robot)
+    except spec.SpecError as error:
+        raise UsageError(f"--robot {config.robot}: {error}") from None
+
+
+def robot_of_banner(config: RunConfig, specs: SpecSet, banner: str | None) -> SpecSet | None:
+    """The specs about the robot a target's banner names, when no ``--robot`` was given and
+    ``specs/robots/`` has a profile for that model other than the one the cases were made for."""
+    from conformance import spec
+
+    if config.robot is not None or banner is None:
+        return None
+    named = spec.robot_named_by_banner(specs, banner)
+    return specs.for_robot(named) if named is not None and named.model != specs.robot.model else None
 
 
 def _collect_suite(specs: SpecSet) -> Sequence[Case]:
@@ -114,7 +129,7 @@ def run_suite(
         baseline = load_run_baseline(config.baseline)
         if config.dry_run:
             return _dry_run(config, loaded, selected, stdout)
-        return _live_run(config, loaded, selected, baseline, stdout, stderr)
+        return _live_run(config, loaded, selected, baseline, stdout, stderr, collect or _collect_suite)
     except UsageError as error:
         stderr.write(f"{PROG}: error: {error}\n")
         if not (config.list_only or config.dry_run):
@@ -242,6 +257,7 @@ def _live_run(
     baseline: Baseline,
     out: TextIO,
     err: TextIO,
+    collect: CaseCollector,
 ) -> int:
     report_dir = config.report_dir if config.report_dir is not None else DEFAULT_REPORT_DIR
     try:
@@ -253,7 +269,7 @@ def _live_run(
 
     target_context: contextlib.AbstractContextManager[Target]
     if config.target is None:
-        target_context = bundled_emulator()
+        target_context = bundled_emulator(robot=config.robot)
     else:
         target_context = contextlib.nullcontext(config.given_target())
     with target_context as target:
@@ -277,6 +293,11 @@ def _live_run(
                     record.error = f"cannot reach {target.host}:{target.control_port}: {unreachable}"
                     err.write(f"{PROG}: error: {record.error}\n")
                 else:
+                    about_banner = robot_of_banner(config, specs, target.banner)
+                    if about_banner is not None:  # the cases are made again for the model it names
+                        specs = runner.specs = record.specs = about_banner
+                        cases = select_cases(list(collect(specs)), config.select)
+                        record.cases = list(cases)
                     for warning in target.warnings:  # said once, before the first case
                         err.write(f"{PROG}: warning: {printable(warning)}\n")
                     runner.listeners.append(ConsoleProgress(err))

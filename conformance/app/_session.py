@@ -36,7 +36,7 @@ class CaseSession:
 
     def _target(self) -> Target:
         if self.config.target is None:
-            return self._stack.enter_context(bundled_emulator())
+            return self._stack.enter_context(bundled_emulator(robot=self.config.robot))
         return self.config.given_target()
 
     def _start(self) -> Runner:

@@ -37,6 +37,9 @@ class EmulatorConfig:
     serial: str = "M500-EMU-0001"
     state_dir: Path | None = None
     specs_dir: Path | None = None
+    #: The robot profile to act as (``--robot``): a model of ``specs/robots/`` or the path of a profile
+    #: file; None = the primary model (MCS500). Banner, product type, joint limits and ranges follow it.
+    robot: str | None = None
     #: Override of the boot monitoring interval (s); None = the robot profile's default (0.015 s).
     monitoring_interval: float | None = None
     #: Override of framing.max_command_length; None = specs/protocol.yaml, else 4096.

@@ -76,8 +76,7 @@ class Connections:
 
     def banner_text(self) -> str:
         """§3.1.1/Table 2 [3000]; format the vendor client parses (model, one-digit revision, ' v')."""
-        robot = self.robot
-        return f"Connected to {robot.spec.product_type()} R1 v{robot.config.firmware}"
+        return self.robot.spec.banner_text(self.robot.config.firmware)
 
     # ----------------------------------------------------------------------------------------------
     # Connection watchdog (§3.3.6; RC › ConnectionWatchdog)

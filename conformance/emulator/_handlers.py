@@ -486,7 +486,7 @@ class Robot(RobotCore):
     def _joint_number(self, inv: Invocation) -> int:
         self._expect(inv, 1)
         joint = inv.integer(0)
-        if not 1 <= joint <= 4:
+        if not self.spec.joint_number_valid(joint):
             raise CommandRefused(1003)
         return joint
 
@@ -509,7 +509,7 @@ class Robot(RobotCore):
         self._expect(inv, 3)
         joint = inv.integer(0)
         low, high = inv.number(1), inv.number(2)
-        if not 1 <= joint <= 4:
+        if not self.spec.joint_number_valid(joint):
             raise CommandRefused(1003)
         factory = self.factory_joint_limits
         if low == 0 and high == 0:

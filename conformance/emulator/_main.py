@@ -33,6 +33,7 @@ def config_from_args(args: argparse.Namespace) -> EmulatorConfig:
         firmware=firmware,
         state_dir=Path(state_dir) if state_dir is not None else None,
         specs_dir=Path(specs) if specs is not None else None,
+        robot=getattr(args, "robot", None),
     )
 
 
@@ -67,7 +68,8 @@ async def serve(config: EmulatorConfig, announce: bool = True) -> int:
     if announce:
         stimulus = f", stimulus {emulator.stimulus_port}" if emulator.stimulus_port is not None else ""
         print(
-            f"MCS500 emulator (firmware {config.firmware}) listening on {config.host}: "
+            f"{emulator.robot.spec.product_type()} emulator (firmware {config.firmware}) "
+            f"listening on {config.host}: "
             f"control {emulator.control_port}, monitoring {emulator.monitor_port}{stimulus}",
             flush=True,
         )

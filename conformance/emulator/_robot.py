@@ -111,21 +111,6 @@ class RobotCore:
     monitoring_class: ClassVar[type[MonitoringContent]] = MonitoringContent
     connections_class: ClassVar[type[Connections]] = Connections
 
-    #: Cartesian commands the vendor client pads to 6 values ``x,y,z,0,0,γ`` (interop notes).
-    CARTESIAN_COMMANDS = frozenset(
-        {
-            "MovePose",
-            "MoveLin",
-            "MoveLinRelTrf",
-            "MoveLinRelWrf",
-            "MoveLinVelTrf",
-            "MoveLinVelWrf",
-            "MoveJump",
-            "SetTrf",
-            "SetWrf",
-        }
-    )
-
     def __init__(
         self,
         config: EmulatorConfig,
@@ -353,9 +338,12 @@ class RobotCore:
 
     def normalize_arguments(self, name: str, args: tuple[str, ...]) -> tuple[str, ...]:
         """Accept the vendor client's forms: ``x,y,z,0,0,γ`` and ``SetConf(0,e,0)`` (interop; P-1, P-2)."""
-        if name in self.CARTESIAN_COMMANDS and len(args) == 6:
-            if parse_float(args[3]) == 0.0 and parse_float(args[4]) == 0.0:
-                return (args[0], args[1], args[2], args[5])
+        form = self.spec.profile.cartesian
+        if form is not None and name in form.commands and len(args) == form.vendor_arity != form.arity:
+            # The profile's vendor_form: pose value i stands at positions[i]; the others must be 0.
+            padding = set(range(len(args))) - set(form.vendor_positions)
+            if all(parse_float(args[index]) == 0.0 for index in padding):
+                return tuple(args[index] for index in form.vendor_positions)
             raise CommandRefused(1003)
         if name == "SetConf" and len(args) == 3:
             if parse_float(args[0]) == 0.0 and parse_float(args[2]) == 0.0:
@@ -409,7 +397,7 @@ class RobotCore:
         if spec is None and handler is None:
             self.reply(1001, command_text=echo)
             return
-        if spec is not None and not spec.runs_on("mcs500") and spec.runs_on("meca500"):
+        if spec is not None and not self.spec.profile.runs(spec.robots) and spec.runs_on("meca500"):
             self.answer_other_robot(spec, echo)
             return
         try:

@@ -146,7 +146,9 @@ class Emulator:
 
     def __init__(self, config: EmulatorConfig | None = None, specs: SpecSet | None = None) -> None:
         self.config = config if config is not None else EmulatorConfig()
-        self.spec = EmulatedSpec(specs if specs is not None else load_spec_set(self.config.specs_dir))
+        self.spec = EmulatedSpec(
+            specs if specs is not None else load_spec_set(self.config.specs_dir, self.config.robot)
+        )
         #: The longest command accepted (Table 1 [3003]): the config's override, else protocol.yaml's.
         self.max_command_length = (
             self.config.max_command_length

@@ -14,7 +14,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from conformance.emulator._kinematics import JointLimits, ScaraGeometry
-from conformance.spec import CommandSpec, Range, RobotProfile, SpecError, SpecSet, load_specs
+from conformance.spec import CommandSpec, Range, RobotProfile, SpecError, SpecSet, load_specs, select_robot
 
 #: Used when specs/protocol.yaml gives no framing.max_command_length (Table 1, 3003: not stated).
 DEFAULT_MAX_COMMAND_LENGTH = 4096
@@ -22,8 +22,9 @@ DEFAULT_MAX_COMMAND_LENGTH = 4096
 DEFAULT_QUEUE_CAPACITY = 13000
 #: Factory joint limits (facts §7, BT › Joint positions): θ1 ±140°, θ2 ±145°, d3 −102…0 mm, θ4 ±3600°.
 DEFAULT_JOINT_LIMITS = JointLimits((-140.0, -145.0, -102.0, -3600.0), (140.0, 145.0, 0.0, 3600.0))
-#: The profile keys of the four joints, in the order of a joint vector (robots/mcs500.yaml joint_order).
-JOINT_KEYS = ("theta1", "theta2", "d3", "theta4")
+#: The joints of the emulated kinematics (_kinematics.py): a 4-axis SCARA θ1, θ2, d3, θ4. A profile
+#: with another joint count cannot be emulated by it (SpecsNotLoaded says so).
+EMULATED_JOINT_COUNT = 4
 #: The monitoring interval when the profile gives none (RC › SetMonitoringInterval p. 207).
 DEFAULT_MONITORING_INTERVAL = Range(min=0.001, max=1.0, default=0.015)
 #: [2230] ends every monitoring cycle (Table 3): it is sent last, never as one of the periodic set.
@@ -43,10 +44,19 @@ class SpecsNotLoaded(Exception):
         super().__init__(f"the specs do not load: {detail}")
 
 
-def load_spec_set(specs_dir: Path | None) -> SpecSet:
-    """Load the specs through ``conformance.spec``; raise :class:`SpecsNotLoaded` when they do not load."""
+def load_spec_set(specs_dir: Path | None, robot: str | None = None) -> SpecSet:
+    """Load the specs through ``conformance.spec`` about the robot ``robot`` names (a model of
+    ``specs/robots/`` or a profile file, ``--robot``; ``None``: the primary model); raise
+    :class:`SpecsNotLoaded` when they do not load or the profile cannot be emulated."""
     try:
-        return load_specs(specs_dir)
+        specs = select_robot(load_specs(specs_dir), robot)
+        if specs.robot.joint_count != EMULATED_JOINT_COUNT:
+            raise SpecsNotLoaded(
+                f"{specs.robot.source_file}: joint_order: robot-joints: the emulator's kinematics has "
+                f"{EMULATED_JOINT_COUNT} joints (a SCARA θ1, θ2, d3, θ4), the profile "
+                f"{specs.robot.joint_count}"
+            )
+        return specs
     except SpecError as error:
         raise SpecsNotLoaded(str(error), error.problems) from error
     except OSError as error:  # e.g. an unreadable file: no Problem to name, so name the path
@@ -106,12 +116,33 @@ class EmulatedSpec:
 
     # -- robots/<model>.yaml -------------------------------------------------------------------------
     def product_type(self) -> str:
-        return self.profile.product_type or "MCS500"
+        """GetProductType's answer (DR p. 251): the profile's ``product_type``, else its model name."""
+        return self.profile.product_type or self.profile.model.upper()
+
+    def banner_text(self, firmware: str) -> str:
+        """The [3000] text (Table 2/3): the profile's ``banner.template`` with the firmware version,
+        else the form the vendor client parses (model, one-digit revision, ' v' version)."""
+        template = self.profile.node("banner.template")
+        if isinstance(template, str) and "{version}" in template:
+            return template.format(version=firmware)
+        revision = self.profile.node("revision")
+        return (
+            f"Connected to {self.product_type()} R{revision if isinstance(revision, int) else 1} v{firmware}"
+        )
+
+    def joint_number_valid(self, joint: int) -> bool:
+        """True for a joint number n of the joint-limit commands: 1 to the profile's joint count."""
+        return 1 <= joint <= self.profile.joint_count
+
+    def cartesian_commands(self) -> frozenset[str]:
+        """The commands whose arguments are one pose (profile ``cartesian.commands``)."""
+        form = self.profile.cartesian
+        return form.commands if form is not None else frozenset()
 
     def joint_limits(self) -> JointLimits:
         """The factory joint limits of the profile (``joints``), the built-in ones where it is silent."""
         lower, upper = list(DEFAULT_JOINT_LIMITS.lower), list(DEFAULT_JOINT_LIMITS.upper)
-        for index, key in enumerate(JOINT_KEYS):
+        for index, key in enumerate(self.profile.joint_order[:EMULATED_JOINT_COUNT]):
             limits = self.profile.joints.get(key)
             if limits is not None and limits.min is not None:
                 lower[index] = limits.min

@@ -30,7 +30,7 @@ from conformance.suite._arguments import (
 from conformance.suite._cases import make_case
 from conformance.suite._driver import ACTIVATION_WAIT_S, REPLY_WAIT_S, Driver, Exchange
 from conformance.suite._errors import enter_error_mode, leave_error_mode
-from conformance.suite._motion_plan import CARTESIAN_MOVES, MotionPlanner
+from conformance.suite._motion_plan import MotionPlanner, plans_in_cartesian_space
 
 if TYPE_CHECKING:
     from conformance.engine import Case, CaseContext
@@ -222,7 +222,7 @@ def accepted_case(specs: SpecSet, command: CommandSpec) -> Case:
         driver = _driver_for(ctx, command, state)
         planner = MotionPlanner(driver) if command.category == "motion" else None
         velocity = planner.conservative_velocity() if planner is not None and planner.moves(command) else None
-        if planner is not None and command.name in CARTESIAN_MOVES:
+        if planner is not None and plans_in_cartesian_space(specs, command):
             planner.working_posture()
         args = planner.moving_args(command) if planner is not None else _arguments(specs, command)
         before = None if command.name in NOT_RESTORED else driver.read_setting(command, args)

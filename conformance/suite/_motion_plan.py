@@ -19,10 +19,9 @@ from conformance.transport import DeadlineExceeded
 
 if TYPE_CHECKING:
     from conformance.engine import CaseContext
-    from conformance.spec import CommandSpec
+    from conformance.spec import CommandSpec, SpecSet
     from conformance.suite._driver import Exchange
 
-JOINT_NAMES = ("theta1", "theta2", "d3", "theta4")
 #: How far a test move goes (degrees for joints 1, 2, 4; millimetres for joint 3 and Cartesian moves).
 STEP = 2.0
 #: Kept away from each joint limit.
@@ -32,14 +31,17 @@ FIRST_CHECKPOINT, LAST_CHECKPOINT = 7001, 8000
 MOTION_WAIT_S = WAIT_SECONDS[Wait.MOTION]
 #: The set-up goal of every case that waits for the end of a move (RunMemory).
 CHECKPOINT_GOAL = "checkpoints-reached"
-#: Moves planned in Cartesian space: they need a posture away from the stretched-arm singularity.
-CARTESIAN_MOVES = frozenset(
-    {"MovePose", "MoveLin", "MoveJump", "MoveLinRelTrf", "MoveLinRelWrf", "MoveLinVelTrf", "MoveLinVelWrf"}
-)
 #: Elbow angle of the working posture (BT › Workspace and singularities: θ2 = 0 is the singular
 #: stretched arm) and spline-shaft height (room to move up and down).
 WORKING_ELBOW = 20.0
 WORKING_D3 = -20.0
+
+
+def plans_in_cartesian_space(specs: SpecSet, command: CommandSpec) -> bool:
+    """True for a move planned in Cartesian space (the profile's ``cartesian.moves``): it needs a posture
+    away from the stretched-arm singularity."""
+    form = specs.robot.cartesian
+    return form is not None and command.name in form.moves
 
 
 def next_checkpoint(driver: Driver) -> int:
@@ -74,7 +76,8 @@ class MotionPlanner:
         return values[1:5]
 
     def _limits(self, index: int) -> tuple[float, float]:
-        limits = self.driver.specs.robot.joints.get(JOINT_NAMES[index])
+        order = self.driver.specs.robot.joint_order  # the profile's joint vector (robots/<model>.yaml)
+        limits = self.driver.specs.robot.joints.get(order[index]) if index < len(order) else None
         low = limits.min if limits is not None and limits.min is not None else -90.0
         high = limits.max if limits is not None and limits.max is not None else 90.0
         return low + MARGIN, high - MARGIN

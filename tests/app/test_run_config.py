@@ -64,15 +64,18 @@ def test_the_command_line_and_the_plugin_build_equal_configs_for_equivalent_opti
     from_cli = cli_config(
         *common, "--report-dir", str(report), "--profile", "thorough", "--seed", "42",
         "--velocity", "12.5", "--max-duration", "33", "--baseline", str(baseline), "--specs", str(specs),
+        "--robot", "ts400.yaml",
     )  # fmt: skip
     from_plugin = plugin_config(
         tmp_path, *common, "--conformance-report-dir", str(report), "--conformance-profile", "thorough",
         "--conformance-seed", "42", "--conformance-velocity", "12.5", "--conformance-max-duration", "33",
         "--conformance-baseline", str(baseline), "--conformance-specs", str(specs),
+        "--conformance-robot", "ts400.yaml",
     )  # fmt: skip
     assert from_cli == from_plugin
     assert from_cli.profile is Profile.THOROUGH and from_cli.velocity_percent == 12.5
     assert from_cli.stimulus_port == 11090 and from_cli.baseline == baseline
+    assert from_cli.robot == "ts400.yaml"
 
 
 def test_without_options_both_front_ends_agree_except_that_only_the_command_line_always_writes_a_report(
