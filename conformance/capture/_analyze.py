@@ -525,10 +525,10 @@ class Analysis:
 
 
 def _load_specs(args: argparse.Namespace) -> Any:
-    from conformance.spec import default_specs_dir, load_specs
+    from conformance.spec import default_specs_dir, load_specs, select_robot
 
     specs_dir = args.specs if getattr(args, "specs", None) is not None else default_specs_dir()
-    return load_specs(specs_dir)
+    return select_robot(load_specs(specs_dir), getattr(args, "robot", None))
 
 
 def _target(specs: Any, connections: list[TcpConnection], control_port: int, monitor_port: int) -> Target:
