@@ -403,6 +403,12 @@ def test_lint_rejects_a_robot_profile_whose_model_differs_from_its_file_name(spe
     specs.assert_rejected("robots/mcs500.yaml", "model", "robot-model")
 
 
+@breaks("robot-joints")
+def test_lint_rejects_a_robot_profile_whose_joint_order_misses_a_joint(specs: SpecTree) -> None:
+    specs.doc("robots/mcs500.yaml")["joint_order"] = ["theta1", "theta2", "d3"]
+    specs.assert_rejected("robots/mcs500.yaml", "joint_order", "robot-joints")
+
+
 # ------------------------------------------------------------------------------- states.yaml
 def _group(specs: SpecTree, group_id: str) -> dict[str, Any]:
     groups: list[dict[str, Any]] = specs.doc("states.yaml")["commands"]["groups"]
