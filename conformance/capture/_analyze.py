@@ -344,7 +344,7 @@ class Analysis:
         background = background_codes(self.specs)
         offline = _Offline(self.specs, SimpleNamespace(checks=None))
         driver = Driver(cast(Any, offline))
-        model = str(getattr(self.specs.robot, "model", "mcs500") or "mcs500").lower()
+        model = self.specs.robot.serves  # the model whose commands the profile's robot serves
         judged = 0
         for connection in self.connections:
             if self._channel(connection) != "control" or not self._enabled("reply_code_documented"):
@@ -485,7 +485,7 @@ class Analysis:
         )
         findings: list[Finding] = []
         exercised: set[str] = set()
-        model = str(getattr(self.specs.robot, "model", "mcs500") or "mcs500").lower()
+        model = self.specs.robot.serves  # the model whose commands the profile's robot serves
         for connection_frames in frames.values():
             for frame in connection_frames:
                 if self._enabled("client_command_terminated"):

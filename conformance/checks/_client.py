@@ -173,14 +173,16 @@ def client_command_conforms(
     commands: Mapping[str, CommandSpec],
     robot: RobotProfile,
     sections: Mapping[str, str],
-    model: str = "mcs500",
+    model: str | None = None,
 ) -> list[Finding]:
     """A client command is well formed, names a documented command of the robot, with the documented
     number of arguments, each in the robot profile's range.
 
     §3.1.3 (syntax ``Name(a,b)``), the command pages (their arguments and ranges) and the robot profile
-    (specs/robots/mcs500.yaml: joint limits, settings). A name in another case is left open (noted).
+    (specs/robots/<model>.yaml: joint limits, settings). A name in another case is left open (noted).
+    ``model`` is the model whose commands ``robot`` serves (default: ``robot.serves``).
     """
+    model = model if model is not None else robot.serves
     text = frame.data.decode("ascii", errors="replace")
     if not text.strip():
         return []  # an empty frame: the robot ignores it (PROTO-EMPTY-FRAME is open)

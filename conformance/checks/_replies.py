@@ -17,6 +17,8 @@ from conformance.transcript import TranscriptEntry
 if TYPE_CHECKING:
     from conformance.spec import CodeSpec, CommandSpec
 
+#: The model whose commands are judged when a caller names none (specs: PRIMARY_MODEL; the suite passes
+#: ``RobotProfile.serves`` of the profile under test).
 MCS500 = "mcs500"
 
 # Table 1 codes any command of a kind may get, with the reason (the pages list them only sometimes).
@@ -39,13 +41,14 @@ ANOTHER_USER = 3001  # Table 1: "Another user is already connected, closing conn
 _GENERIC_SUCCESS_CATEGORIES = frozenset({"configuration", "control"})
 
 
-def is_for_mcs500(command: CommandSpec) -> bool:
-    """True when the command exists on the MCS500 (``robots`` lists it, or lists no robot at all)."""
+def runs_on_model(command: CommandSpec, model: str = MCS500) -> bool:
+    """True when the command exists on ``model`` (the profile's ``serves``): ``robots`` lists it, or
+    lists no robot at all."""
     robots = tuple(command.robots or ())
-    return not robots or MCS500 in robots
+    return not robots or model in robots
 
 
-def generic_codes(command: CommandSpec) -> dict[int, str]:
+def generic_codes(command: CommandSpec, model: str = MCS500) -> dict[int, str]:
     """Table 1 / Table 2 codes the command may get although its page does not list them, with why."""
     generic: dict[int, str] = {}
     requires = set(command.requires or ())
@@ -60,7 +63,7 @@ def generic_codes(command: CommandSpec) -> dict[int, str]:
         generic[IN_ERROR] = "Table 1 / §3.3.1: the robot is in error"
     if "deactivated" in requires:
         generic[DEACTIVATION_NEEDED] = "Table 1: the robot must be deactivated"
-    if command.category == "accessory" and is_for_mcs500(command):
+    if command.category == "accessory" and runs_on_model(command, model):
         generic[NO_IO_MODULE] = "Table 1: no MVK01 vacuum and I/O module present or simulated"
         if any(arg.name == "bid" for arg in command.args):
             generic[IO_BANK_ABSENT] = "Table 1: the I/O bank is not present"
@@ -93,6 +96,8 @@ def reply_code_documented(
     reply: RobotMessage,
     codes: Mapping[int, CodeSpec],
     transcript: tuple[TranscriptEntry, ...] = (),
+    *,
+    model: str = MCS500,
 ) -> list[Finding]:
     """The code a command gets is one of its replies or errors, or a generic code that fits it.
 
@@ -101,18 +106,18 @@ def reply_code_documented(
     introductions). A code that another source attributes to the command (errata) is a note. A
     Meca500-only command may get its spec's ``other_robot_replies`` on an MCS500; anything else is a note.
     """
-    if not is_for_mcs500(command):
+    if not runs_on_model(command, model):
         if reply.code in tuple(command.other_robot_replies or ()):
             return []
         return [
             Note(
                 requirement=command.id,
                 observed=str(reply),
-                message=f"{command.name} is not an MCS500 command; an MCS500 answered [{reply.code}] "
+                message=f"{command.name} is not a command of the {model}; it answered [{reply.code}] "
                 f"(the spec expects one of {sorted(command.other_robot_replies or ()) or 'nothing stated'})",
             )
         ]
-    allowed = set(command.replies or ()) | set(command.errors or ()) | set(generic_codes(command))
+    allowed = set(command.replies or ()) | set(command.errors or ()) | set(generic_codes(command, model))
     if reply.code in allowed:
         return []
     alternates = alternate_codes(command, codes)
@@ -151,7 +156,7 @@ def reply_code_documented(
     return [
         Deviation(
             requirement=command.id,
-            expected=_expected_codes(command),
+            expected=_expected_codes(command, model),
             observed=str(reply),
             message=f"{command.name} got [{reply.code}], which is neither one of its documented replies "
             f"or errors "
@@ -614,11 +619,11 @@ def _errata_of(command: CommandSpec) -> str:
     return ", ".join(command.errata or ()) or "errata"
 
 
-def _expected_codes(command: CommandSpec) -> str:
+def _expected_codes(command: CommandSpec, model: str) -> str:
     parts = [f"replies {sorted(command.replies or ())}"]
     if command.errors:
         parts.append(f"errors {sorted(command.errors)}")
-    generic = generic_codes(command)
+    generic = generic_codes(command, model)
     if generic:
         parts.append(f"generic {sorted(generic)}")
     return "; ".join(parts)

@@ -224,7 +224,9 @@ def persistent_across_reboot(ctx: CaseContext) -> None:
         closed = link.closed_by_peer(driver.wait_s(ACTIVATION_WAIT_S))
         replies = [m for m in link.since(mark) if m.message is not None]
         if replies and replies[0].message is not None:
-            driver.judge(reply_code_documented, reboot, replies[0].message, specs.codes)
+            driver.judge(
+                reply_code_documented, reboot, replies[0].message, specs.codes, model=specs.robot.serves
+            )
         waited = driver.wait_s(ACTIVATION_WAIT_S)
         driver.judge(sequence_connection_closed, closed, waited, reboot.id, "RebootRobot (§3.3.8)")
         if not closed:

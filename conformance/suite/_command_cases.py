@@ -11,11 +11,11 @@ from conformance.checks import (
     Note,
     command_answered,
     invalid_argument_rejected,
-    is_for_mcs500,
     precondition_refusal,
     refused_in_error_mode,
     reply_code_documented,
     reply_for_argument,
+    runs_on_model,
     setting_reads_back,
     status_after_command,
     values_of,
@@ -210,7 +210,9 @@ def _judge_reply(driver: Driver, command: CommandSpec, exchange: Exchange, args:
         driver.judge(command_answered, command, None, exchange.transcript)
         return True
     driver.exercise(f"CODE-{message.code}")
-    driver.judge(reply_code_documented, command, message, specs.codes, exchange.transcript)
+    driver.judge(
+        reply_code_documented, command, message, specs.codes, exchange.transcript, model=specs.robot.serves
+    )
     driver.judge(reply_for_argument, command, args, message, specs.codes, exchange.transcript)
     return not _is_refusal(specs, message.code)
 
@@ -285,7 +287,14 @@ def other_robot_case(specs: SpecSet, command: CommandSpec) -> Case:
                 )
             )
             return
-        driver.judge(reply_code_documented, command, exchange.message, specs.codes, exchange.transcript)
+        driver.judge(
+            reply_code_documented,
+            command,
+            exchange.message,
+            specs.codes,
+            exchange.transcript,
+            model=specs.robot.serves,
+        )
 
     return make_case(
         specs,
@@ -467,7 +476,7 @@ def command_cases(specs: SpecSet) -> list[Case]:
         if command.name == BARRIER_COMMAND:
             cases.append(accepted_case(specs, command))
             continue
-        if not is_for_mcs500(command):
+        if not runs_on_model(command, specs.robot.serves):
             cases.append(other_robot_case(specs, command))
             continue
         cases.append(accepted_case(specs, command))

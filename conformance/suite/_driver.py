@@ -92,7 +92,7 @@ def reply_candidates(specs: SpecSet, command: CommandSpec | None) -> frozenset[i
     if command is None:
         return frozenset(errors)
     own = set(command.replies) | set(command.errors) | set(command.other_robot_replies)
-    others = set(generic_codes(command)) | set(alternate_codes(command, specs.codes))
+    others = set(generic_codes(command, specs.robot.serves)) | set(alternate_codes(command, specs.codes))
     return frozenset(own | ((others | errors) - ASYNCHRONOUS_CODES))
 
 

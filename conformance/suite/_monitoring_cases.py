@@ -62,11 +62,11 @@ def collect_cycles(
 
 
 def default_periodic_codes(specs: SpecSet) -> frozenset[int]:
-    """Table 3 prd-and-not-opt codes for the MCS500, without the end-of-cycle marker."""
+    """Table 3 prd-and-not-opt codes of the robot under test, without the end-of-cycle marker."""
     return frozenset(
         code
         for code, spec in specs.codes.items()
-        if spec.prd and not spec.opt and code != END_OF_CYCLE and "mcs500" in spec.robots
+        if spec.prd and not spec.opt and code != END_OF_CYCLE and specs.robot.serves in spec.robots
     )
 
 
@@ -75,7 +75,9 @@ def optional_codes(specs: SpecSet) -> frozenset[int]:
     command = specs.commands.get("SetRealTimeMonitoring")
     if command is not None and command.args and command.args[0].values:
         return frozenset(int(v) for v in command.args[0].values if str(v).isdigit())
-    return frozenset(code for code, spec in specs.codes.items() if spec.opt and "mcs500" in spec.robots)
+    return frozenset(
+        code for code, spec in specs.codes.items() if spec.opt and specs.robot.serves in spec.robots
+    )
 
 
 def open_default_codes(specs: SpecSet) -> frozenset[int]:
