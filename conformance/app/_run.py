@@ -51,6 +51,9 @@ PROG = "meca-conformance"
 #: Where the command line writes the report when no ``--report-dir`` is given (interfaces.md).
 DEFAULT_REPORT_DIR = Path("conformance-report")
 
+#: How the engine's warning about a banner naming another model than the specs' begins (engine/_runner.py).
+MODEL_WARNING = "the banner names the model "
+
 #: Gives the cases of a run from the loaded specs (the suite's ``collect_cases``, or replayed transcripts).
 CaseCollector = Callable[["SpecSet"], Sequence[Case]]
 
@@ -298,6 +301,8 @@ def _live_run(
                         specs = runner.specs = record.specs = about_banner
                         cases = select_cases(list(collect(specs)), config.select)
                         record.cases = list(cases)
+                        # The model the banner names is now the one the cases are made for.
+                        target.warnings[:] = [w for w in target.warnings if not w.startswith(MODEL_WARNING)]
                     for warning in target.warnings:  # said once, before the first case
                         err.write(f"{PROG}: warning: {printable(warning)}\n")
                     runner.listeners.append(ConsoleProgress(err))

@@ -7,14 +7,16 @@ from __future__ import annotations
 
 import io
 import json
+import shutil
 import socket
 from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
 
-from conformance.app import RunConfig, run_suite
-from conformance.emulator import EmulatorConfig, EmulatorThread
+from conformance.app import ConfigError, RunConfig, run_suite
+from conformance.cli import main
+from conformance.emulator import EmulatorConfig, EmulatorThread, SpecsNotLoaded
 from conformance.spec import SpecError, load_specs, select_robot
 
 REPO = Path(__file__).resolve().parents[2]
@@ -128,3 +130,59 @@ def test_the_suite_with_the_mcs500_profile_reports_deviations_against_the_test_p
     as_ts400 = run(str(TS400), "ts400")
     assert as_ts400["summary"]["deviations"] == 0, as_ts400["summary"]  # type: ignore[index]
     assert as_ts400["summary"]["errors"] == 0  # type: ignore[index]
+
+
+def test_without_robot_the_run_takes_the_profile_the_banner_names_when_the_spec_directory_has_it(
+    ts400_emulator: EmulatorThread, tmp_path: Path
+) -> None:
+    specs_dir = tmp_path / "specs"
+    shutil.copytree(REPO / "specs", specs_dir)
+    shutil.copy(TS400, specs_dir / "robots" / "ts400.yaml")
+    config = RunConfig(
+        target="127.0.0.1",
+        control_port=ts400_emulator.control_port,
+        monitor_port=ts400_emulator.monitor_port,
+        stimulus_port=ts400_emulator.stimulus_port,
+        specs_dir=specs_dir,
+        report_dir=tmp_path / "report",
+        select=PROFILE_CASES,
+        allow_motion=True,  # the emulator of this test, not a real robot
+    )
+    err = io.StringIO()
+    assert run_suite(config, out=io.StringIO(), err=err) == 0, err.getvalue()
+    report = json.loads((tmp_path / "report" / "report.json").read_text())
+    titles = {case["id"]: case["title"] for case in report["cases"]}
+    assert "max 800 (801)" in titles["CMD-SetCartAcc/range-p-above"]  # the TS400's bound, not the MCS500's
+    assert "the banner names the model" not in err.getvalue()
+
+
+def test_an_unknown_robot_on_the_command_line_is_one_line_and_exit_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["run", "--robot", "scara9", "--report-dir", str(tmp_path / "report")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("meca-conformance: error: --robot scara9: ") and "known: mcs500" in err
+    assert "Traceback" not in err
+    assert json.loads((tmp_path / "report" / "report.json").read_text())["error"]  # the report says why
+
+
+def test_an_empty_robot_name_is_refused_by_the_config() -> None:
+    with pytest.raises(ConfigError) as refused:
+        RunConfig(robot=" ")
+    assert refused.value.field == "robot"
+
+
+def test_the_emulator_refuses_a_profile_whose_joint_count_its_kinematics_cannot_emulate(
+    tmp_path: Path,
+) -> None:
+    five = tmp_path / "five.yaml"  # a fifth joint: the suite could load it, the 4-axis kinematics not
+    text = TS400.read_text().replace("joint_count: 4", "joint_count: 5")
+    text = text.replace(
+        "joint_order: [theta1, theta2, d3, theta4]", "joint_order: [theta1, theta2, d3, theta4, theta5]"
+    )
+    five.write_text(
+        text.replace("\njoints:\n", "\njoints:\n  theta5: {min: -90, max: 90, unit: deg, kind: revolute}\n")
+    )
+    assert select_robot(load_specs(), str(five)).robot.joint_count == 5
+    with pytest.raises(SpecsNotLoaded, match="the emulator's kinematics has 4 joints"):
+        EmulatorThread(EmulatorConfig(robot=str(five), state_dir=tmp_path / "state")).start()
