@@ -79,8 +79,8 @@ def robot_of_banner(config: RunConfig, specs: SpecSet, banner: str | None) -> Sp
     ``specs/robots/`` has a profile for that model other than the one the cases were made for."""
     from conformance import spec
 
-    if config.robot is not None or banner is None:
-        return None
+    if config.robot is not None or banner is None or not isinstance(specs, spec.SpecSet):
+        return None  # a test's stand-in specs (not a SpecSet) name no profiles
     named = spec.robot_named_by_banner(specs, banner)
     return specs.for_robot(named) if named is not None and named.model != specs.robot.model else None
 
