@@ -157,6 +157,33 @@ def build_parser() -> argparse.ArgumentParser:
     listing.add_argument("--json", action="store_true", help="print the listing as JSON")
     listing.add_argument("--specs", type=Path, default=None, metavar="DIR", help=argparse.SUPPRESS)
 
+    # report --html, diff, baseline update: implemented in conformance.reporting._commands (issue 13).
+    report = sub.add_parser("report", help="rebuild report.html from a report.json")
+    report.add_argument("report", type=Path, metavar="REPORT_JSON", help="a report.json or its directory")
+    report.add_argument("--html", type=Path, default=None, metavar="OUT", help="default: beside REPORT_JSON")
+    diff = sub.add_parser("diff", help="compare two report.json: regressions exit 1")
+    diff.add_argument("old", type=Path, metavar="OLD_REPORT")
+    diff.add_argument("new", type=Path, metavar="NEW_REPORT")
+    diff.add_argument("--json", action="store_true", help="print the comparison as JSON")
+    baseline = sub.add_parser("baseline", help="write a baseline of known deviations from a report")
+    baseline_sub = baseline.add_subparsers(dest="baseline_command", parser_class=_Parser)
+    update = baseline_sub.add_parser("update", help="a baseline from REPORT, keeping the reasons of --from")
+    update.add_argument("report", type=Path, metavar="REPORT")
+    update.add_argument("--from", dest="from_baseline", type=Path, default=None, metavar="OLD_BASELINE")
+    update.add_argument(
+        "--output", type=Path, default=None, metavar="FILE", help="default: OLD_BASELINE, else stdout"
+    )
+    update.add_argument("--reason", default=None, metavar="TEXT", help="the reason of entries new in REPORT")
+    for command in (run, replay):
+        command.add_argument(
+            "--allow-stale", action="store_true", help="a stale baseline entry does not fail"
+        )
+        loudness = command.add_mutually_exclusive_group()
+        loudness.add_argument(
+            "-q", "--quiet", action="store_true", help="only what did not pass; short summary"
+        )
+        loudness.add_argument("-v", "--verbose", action="store_true", help="every case and every finding")
+
     spec = sub.add_parser("spec", help="lint the YAML specs or print their coverage")
     spec_sub = spec.add_subparsers(dest="spec_command", parser_class=_Parser)
     for name, text in (("lint", "validate specs/ (schemas and cross-checks)"), ("coverage", "counts")):
@@ -191,6 +218,8 @@ OPTION_NAMES = {
     "robot": "--robot",
     "checks": "--checks",
     "exclude_checks": "--exclude-checks",
+    "allow_stale": "--allow-stale",
+    "verbosity": "-q/-v",
 }
 
 
@@ -244,6 +273,8 @@ def _config(
         dry_run=args.dry_run,
         specs_dir=args.specs,
         robot=args.robot,
+        allow_stale=args.allow_stale,
+        verbosity=-1 if args.quiet else 1 if args.verbose else 0,
         checks=checks,
         exclude_checks=exclude_checks,
     )
@@ -286,6 +317,10 @@ def _dispatch(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
         return app.analyze(args)
     if args.command == "replay" and args.lint:
         return app.lint_replay(args.transcripts, args.specs)
+    if args.command in ("report", "diff", "baseline"):  # issue 13: conformance.reporting._commands
+        from conformance.reporting._commands import report_command_main
+
+        return report_command_main(args)
     if args.command in ("run", "replay"):
         try:
             config = run_config(args) if args.command == "run" else replay_config(args)

@@ -88,6 +88,10 @@ class RunConfig:
     checks: tuple[str, ...] | None = None
     #: Names or globs of checks not to apply (``--exclude-checks``), taken away from ``checks``.
     exclude_checks: tuple[str, ...] = ()
+    #: A baseline entry that no longer deviates does not fail the run (``--allow-stale``).
+    allow_stale: bool = False
+    #: The console: -1 ``-q``, 0 normal, 1 ``-v`` (reporting/_console.py).
+    verbosity: int = 0
 
     def __post_init__(self) -> None:
         if self.target is not None and not self.target.strip():

@@ -289,6 +289,7 @@ def _live_run(
         record = runner.new_record(cases)
         record.select = config.select
         record.baseline = str(config.baseline) if config.baseline is not None else None
+        record.allow_stale = config.allow_stale  # stale baseline entries fail the run unless allowed
         try:
             with _sigterm_interrupts():
                 unreachable = runner.connect()
@@ -305,7 +306,7 @@ def _live_run(
                         target.warnings[:] = [w for w in target.warnings if not w.startswith(MODEL_WARNING)]
                     for warning in target.warnings:  # said once, before the first case
                         err.write(f"{PROG}: warning: {printable(warning)}\n")
-                    runner.listeners.append(ConsoleProgress(err))
+                    runner.listeners.append(ConsoleProgress(err, config.verbosity))
                 runner.run(cases, record)
         except KeyboardInterrupt as stop:
             record.interrupted = True
@@ -313,5 +314,5 @@ def _live_run(
             record.error = record.error or f"the run was interrupted ({interruption(stop)})"
         finally:
             writer.write(record, final=True)
-        print_summary(record, out, report_dir)
+        print_summary(record, out, report_dir, level=config.verbosity)
         return record.exit_code()
