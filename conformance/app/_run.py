@@ -51,6 +51,9 @@ PROG = "meca-conformance"
 #: Where the command line writes the report when no ``--report-dir`` is given (interfaces.md).
 DEFAULT_REPORT_DIR = Path("conformance-report")
 
+#: How the engine's warning about a banner naming another model than the specs' begins (engine/_runner.py).
+MODEL_WARNING = "the banner names the model "
+
 #: Gives the cases of a run from the loaded specs (the suite's ``collect_cases``, or replayed transcripts).
 CaseCollector = Callable[["SpecSet"], Sequence[Case]]
 
@@ -62,9 +65,24 @@ def load_specs(config: RunConfig) -> SpecSet:
     from conformance import spec
 
     try:
-        return spec.load_specs(config.specs_dir)
+        loaded = spec.load_specs(config.specs_dir)
     except spec.SpecError as error:
         raise UsageError(f"the specs do not load: {error}") from None
+    try:
+        return spec.select_robot(loaded, config.robot)
+    except spec.SpecError as error:
+        raise UsageError(f"--robot {config.robot}: {error}") from None
+
+
+def robot_of_banner(config: RunConfig, specs: SpecSet, banner: str | None) -> SpecSet | None:
+    """The specs about the robot a target's banner names, when no ``--robot`` was given and
+    ``specs/robots/`` has a profile for that model other than the one the cases were made for."""
+    from conformance import spec
+
+    if config.robot is not None or banner is None or not isinstance(specs, spec.SpecSet):
+        return None  # a test's stand-in specs (not a SpecSet) name no profiles
+    named = spec.robot_named_by_banner(specs, banner)
+    return specs.for_robot(named) if named is not None and named.model != specs.robot.model else None
 
 
 def _collect_suite(specs: SpecSet) -> Sequence[Case]:
@@ -114,7 +132,7 @@ def run_suite(
         baseline = load_run_baseline(config.baseline)
         if config.dry_run:
             return _dry_run(config, loaded, selected, stdout)
-        return _live_run(config, loaded, selected, baseline, stdout, stderr)
+        return _live_run(config, loaded, selected, baseline, stdout, stderr, collect or _collect_suite)
     except UsageError as error:
         stderr.write(f"{PROG}: error: {error}\n")
         if not (config.list_only or config.dry_run):
@@ -242,6 +260,7 @@ def _live_run(
     baseline: Baseline,
     out: TextIO,
     err: TextIO,
+    collect: CaseCollector,
 ) -> int:
     report_dir = config.report_dir if config.report_dir is not None else DEFAULT_REPORT_DIR
     try:
@@ -253,7 +272,7 @@ def _live_run(
 
     target_context: contextlib.AbstractContextManager[Target]
     if config.target is None:
-        target_context = bundled_emulator()
+        target_context = bundled_emulator(robot=config.robot)
     else:
         target_context = contextlib.nullcontext(config.given_target())
     with target_context as target:
@@ -278,6 +297,13 @@ def _live_run(
                     record.error = f"cannot reach {target.host}:{target.control_port}: {unreachable}"
                     err.write(f"{PROG}: error: {record.error}\n")
                 else:
+                    about_banner = robot_of_banner(config, specs, target.banner)
+                    if about_banner is not None:  # the cases are made again for the model it names
+                        specs = runner.specs = record.specs = about_banner
+                        cases = select_cases(list(collect(specs)), config.select)
+                        record.cases = list(cases)
+                        # The model the banner names is now the one the cases are made for.
+                        target.warnings[:] = [w for w in target.warnings if not w.startswith(MODEL_WARNING)]
                     for warning in target.warnings:  # said once, before the first case
                         err.write(f"{PROG}: warning: {printable(warning)}\n")
                     runner.listeners.append(ConsoleProgress(err, config.verbosity))

@@ -41,7 +41,6 @@ from conformance.checks import (
     end_of_cycle_last,
     frames_answered_in_order,
     invalid_argument_rejected,
-    is_for_mcs500,
     messages_of,
     monitoring_period_conformance,
     open_forms_recorded,
@@ -49,6 +48,7 @@ from conformance.checks import (
     precondition_refusal,
     refused_motion_not_carried_out,
     reply_code_documented,
+    runs_on_model,
     setting_reads_back,
     status_after_command,
     syntax_error_rejected,
@@ -146,7 +146,11 @@ def generated_commands(specs: SpecSet, *, emulator: bool, queued: bool) -> list[
     that is not an emulator, no persistent setting (a real robot keeps it across power-off)."""
     chosen: list[CommandSpec] = []
     for command in specs.commands.values():
-        if not is_for_mcs500(command) or not generatable(specs, command) or not _restorable(specs, command):
+        if (
+            not runs_on_model(command, specs.robot.serves)
+            or not generatable(specs, command)
+            or not _restorable(specs, command)
+        ):
             continue
         if command.name.startswith("Move") or command.name == "SetCheckpoint":
             continue  # moves and checkpoints have their own properties
@@ -172,7 +176,12 @@ def _queries(specs: SpecSet) -> list[Query]:
     background = background_codes(specs)
     found: list[Query] = []
     for command in specs.commands.values():
-        if not is_for_mcs500(command) or command.open or command.args or not command.name.startswith("Get"):
+        if (
+            not runs_on_model(command, specs.robot.serves)
+            or command.open
+            or command.args
+            or not command.name.startswith("Get")
+        ):
             continue
         if set(command.requires) - {"any"} or len(command.replies) != 1 or "replies" in command.open_keys:
             continue
@@ -399,7 +408,9 @@ def _probe_strategy(
         names = unknown_names(specs)
     else:
         queries = [
-            c for c in specs.commands.values() if c.name.startswith("Get") and is_for_mcs500(c) and not c.open
+            c
+            for c in specs.commands.values()
+            if c.name.startswith("Get") and runs_on_model(c, specs.robot.serves) and not c.open
         ]
         names = wrong_case_names([c for c in queries if set(c.requires) <= {"any"}])
     # A third of the draws are names, the rest argument forms (one_of would flatten the per-command
