@@ -55,7 +55,14 @@ def test_the_generated_case_reports_the_bug_on_its_requirement_with_the_example(
 
 
 def test_the_fixed_suite_reports_none_of_these_bugs_even_all_at_once() -> None:
-    fixed = [case.id for case in collect_cases(specs()) if not case.id.startswith("GEN-")]
+    # MON-INTERVAL judges the emulator's monitoring clock, which in this in-process harness shares the
+    # interpreter with the whole fixed suite (and, under xdist, the machine with a browser test): its
+    # period verdict measures our load, not these four bugs, none of which touches the stream.
+    fixed = [
+        case.id
+        for case in collect_cases(specs())
+        if not case.id.startswith("GEN-") and not case.id.startswith("MON-INTERVAL")
+    ]
     verdicts = run_cases(fixed, robot_class=AllGeneratedOnlyBugs, emulator_class=LfAfterNulDropped)
     assert len(verdicts.results) == len(fixed)
     assert not verdicts.deviation_requirements() & {m.requirement for m in GENERATED_MUTANTS}, (
