@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 from conformance.checks._findings import Deviation, Finding, Note
 from conformance.checks._registry import check
+from conformance.checks._replies import runs_on_model
 from conformance.checks._status import status_values
 from conformance.protocol import Command, RobotMessage, parse_command
 from conformance.spec import CodeSpec, CommandSpec, RobotProfile
@@ -221,7 +222,7 @@ def client_command_conforms(
                 message=f"the client spelt {spec.name} as {command.name}",
             )
         )
-    if spec.robots and model not in spec.robots:
+    if not runs_on_model(spec, model):
         findings.append(
             Deviation(
                 requirement=spec.id,
